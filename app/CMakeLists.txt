@@ -1,0 +1,12 @@
+# app: the workflows, as a plain C++ library without Qt, and the entry points.
+colorscan_library(colorscan_app
+  project/project.cc
+  scan/scan_session.cc
+  demo/demo.cc
+  evaluation/ground_truth.cc)
+target_link_libraries(colorscan_app PUBLIC colorscan_hardware colorscan_core PRIVATE nlohmann_json::nlohmann_json)
+
+add_subdirectory(cli)
+if(COLORSCAN_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

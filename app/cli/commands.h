@@ -1,0 +1,15 @@
+#pragma once
+// The subcommands of colorscan-cli (docs CLI.md). Each returns the process exit code
+// (0 done, 1 runtime failure, 2 bad usage or input, 130 interrupted).
+
+#include <CLI/CLI.hpp>
+
+namespace colorscan::app::cli {
+
+// Registers a subcommand on the app; `run` is set to the function that runs it once parsed.
+using Runner = std::function<int()>;
+void AddScanCommand(CLI::App& app, Runner& run);
+void AddInfoCommand(CLI::App& app, Runner& run);
+void AddDemoCommand(CLI::App& app, Runner& run);
+
+}  // namespace colorscan::app::cli

@@ -1,0 +1,86 @@
+#include "app/project/project.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/common/errors.h"
+#include "core/io/atomic_file.h"
+#include "core/io/json_fields.h"
+
+namespace colorscan::app {
+
+namespace fs = std::filesystem;
+using core::Json;
+
+void PrepareOutputDirectory(const std::string& path, bool force) {
+  std::error_code error;
+  if (fs::exists(path, error)) {
+    if (!fs::is_directory(path, error)) throw core::InputError("--out " + path + ": exists and is not a folder");
+    if (!fs::is_empty(path, error) && !force)
+      throw core::InputError("--out " + path + ": the folder exists and is not empty (give --force to write into it)");
+  }
+  fs::create_directories(path, error);
+  if (error) throw core::InputError("--out " + path + ": cannot create the folder: " + error.message());
+}
+
+std::string FrameFileName(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frames/frame_%03d.ply", index);
+  return name;
+}
+
+void WriteManifest(const std::string& project_dir, const ProjectManifest& manifest) {
+  Json frames = Json::array();
+  for (const FrameRecord& f : manifest.frames) {
+    frames.push_back({{"index", f.index},
+                      {"file", f.file},
+                      {"points", f.points},
+                      {"first_step", f.first_step},
+                      {"step_count", f.step_count},
+                      {"color_exposure_us", f.color_exposure_us},
+                      {"laser_exposure_us", f.laser_exposure_us},
+                      {"scan_seconds", f.scan_seconds}});
+  }
+  const Json root = {{"format", "colorscan-project"},
+                     {"version", ProjectManifest::kVersion},
+                     {"rig", manifest.rig},
+                     {"calibration", manifest.calibration_file},
+                     {"calibration_source", manifest.calibration_source},
+                     {"units", "mm"},
+                     {"frames", frames}};
+  core::WriteFileAtomically(project_dir + "/project.json", root.dump(2) + "\n");
+}
+
+ProjectManifest ReadManifest(const std::string& project_dir) {
+  const std::string path = project_dir + "/project.json";
+  const core::JsonFields f(path);
+  const Json root = f.Parse(core::ReadWholeFile(path));
+  if (f.String(f.Get(root, "format", ""), "format") != "colorscan-project") f.Fail("format", "\"colorscan-project\"");
+  const int version = f.Integer(f.Get(root, "version", ""), "version", 0, 1000000);
+  if (version > ProjectManifest::kVersion)
+    f.Fail("version", "at most " + std::to_string(ProjectManifest::kVersion) + " (the project was written by a newer colorscan)");
+  if (version < 1) f.Fail("version", "1 or more");
+  ProjectManifest m;
+  m.rig = f.String(f.Get(root, "rig", ""), "rig");
+  m.calibration_file = f.String(f.Get(root, "calibration", ""), "calibration");
+  if (root.contains("calibration_source")) m.calibration_source = f.String(root["calibration_source"], "calibration_source");
+  const Json& frames = f.Get(root, "frames", "");
+  if (!frames.is_array()) f.Fail("frames", "an array");
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const std::string at = "frames[" + std::to_string(i) + "]";
+    const Json& fr = frames[i];
+    FrameRecord r;
+    r.file = f.String(f.Get(fr, "file", at), at + ".file");
+    r.index = fr.contains("index") ? f.Integer(fr["index"], at + ".index", 0, 1000000) : int(i);
+    if (fr.contains("points")) r.points = std::size_t(f.NumberIn(fr["points"], at + ".points", 0, 1e12));
+    if (fr.contains("first_step")) r.first_step = f.Integer(fr["first_step"], at + ".first_step", -1000000, 1000000);
+    if (fr.contains("step_count")) r.step_count = f.Integer(fr["step_count"], at + ".step_count", 0, 1000000);
+    if (fr.contains("color_exposure_us")) r.color_exposure_us = f.Number(fr["color_exposure_us"], at + ".color_exposure_us");
+    if (fr.contains("laser_exposure_us")) r.laser_exposure_us = f.Number(fr["laser_exposure_us"], at + ".laser_exposure_us");
+    if (fr.contains("scan_seconds")) r.scan_seconds = f.Number(fr["scan_seconds"], at + ".scan_seconds");
+    m.frames.push_back(r);
+  }
+  return m;
+}
+
+}  // namespace colorscan::app

@@ -1,0 +1,60 @@
+#pragma once
+// The calibrated scanner: the camera (the paper's Eq. (1) plus lens distortion), the laser
+// planes of the sweep (Eq. (2)), and the color response used to turn camera values into sRGB.
+// File format: docs CLI.md, "Calibration"; read and written by calibration_file.h.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/camera/camera_model.h"
+
+namespace colorscan::core {
+
+// The laser plane turned about a fixed axis: plane(step) is plane_at_zero rotated about the
+// axis by step * step_deg (steps are absolute stepper positions). Serves steps that were never
+// calibrated one by one.
+struct RotatingPlaneModel {
+  Eigen::Vector3d axis_point_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis_dir = Eigen::Vector3d::UnitZ();  // unit
+  Eigen::Vector4d plane_at_zero = Eigen::Vector4d(1, 0, 0, 0);  // (a, b, c, d), unit normal
+  double step_deg = 0;
+  int first_step = 0;  // first step of the sweep the model was fitted on
+
+  Eigen::Vector4d PlaneAtStep(int step) const;
+};
+
+struct LaserCalibration {
+  // One plane (a, b, c, d) per step, a*x + b*y + c*z + d = 0 in the world frame, unit normal,
+  // d in mm; planes[i] belongs to stepper step first_step + i.
+  std::vector<Eigen::Vector4d> planes;
+  int first_step = 0;
+  double rms_mm = 0;  // plane fit residual, lower is better
+  std::optional<RotatingPlaneModel> rotating;
+
+  // The plane of a step: the per-step plane when there is one, else the rotating model's.
+  std::optional<Eigen::Vector4d> PlaneAtStep(int step) const;
+};
+
+// Camera values to linear reflectance: (value - black_dn) / (white_dn - black_dn) per channel,
+// as measured on a white reference with the color picture's exposure.
+struct ColorResponse {
+  double black_dn = 0;
+  Eigen::Vector3d white_dn = Eigen::Vector3d::Constant(255);
+};
+
+struct Calibration {
+  CameraIntrinsics camera;
+  Eigen::Isometry3d camera_from_world = Eigen::Isometry3d::Identity();
+  double camera_rms_px = 0;  // reprojection error, lower is better
+  LaserCalibration laser;
+  ColorResponse color;
+
+  // M = K [R | t] of the paper's Eq. (1): lambda (u, v, 1)^T = M (x_w, y_w, z_w, 1)^T, for
+  // undistorted pixels.
+  Eigen::Matrix<double, 3, 4> ProjectionMatrix() const;
+};
+
+}  // namespace colorscan::core

@@ -1,0 +1,42 @@
+#include "core/pipeline/frame_pipeline.h"
+
+#include "core/common/errors.h"
+#include "core/image/bayer.h"
+#include "core/triangulation/triangulate.h"
+
+namespace colorscan::core {
+
+FramePipeline::FramePipeline(const Calibration& calibration, int first_step, int step_count,
+                             FramePipelineOptions options)
+    : calibration_(calibration),
+      options_(options),
+      frame_(first_step, step_count, calibration.camera.height_px) {
+  if (const std::string problem = options_.line.Validate(); !problem.empty())
+    throw InputError("laser line options: " + problem);
+}
+
+void FramePipeline::SetColorPicture(const Image8& picture, PixelFormat format) {
+  color_ = std::make_unique<ColorPicture>(ToRgb(picture, format), calibration_.color);
+}
+
+std::size_t FramePipeline::AddLaserPicture(int step, const Image8& picture, PixelFormat format) {
+  if (!frame_.Contains(step, 0)) return 0;
+  if (picture.height != frame_.rows() || picture.width != calibration_.camera.width_px)
+    throw InputError("laser picture of " + std::to_string(picture.width) + "x" + std::to_string(picture.height) +
+                     " px does not match the calibrated camera's " + std::to_string(calibration_.camera.width_px) +
+                     "x" + std::to_string(calibration_.camera.height_px));
+  const std::vector<LineSample> samples = ExtractLaserLine(picture, format, options_.line);
+  const std::vector<TriangulatedSample> points = TriangulateLine(calibration_, step, samples);
+  for (const TriangulatedSample& p : points) {
+    const LineSample& s = samples[p.sample_index];
+    FramePoint& cell = frame_.at(step, s.row);
+    cell.x_in_world_mm = p.x_in_world_mm;
+    cell.quality = s.quality;
+    cell.u_px = s.u_px;
+    cell.color = color_ ? color_->At(s.u_px, s.row) : Rgb8{255, 255, 255};
+    cell.valid = true;
+  }
+  return points.size();
+}
+
+}  // namespace colorscan::core

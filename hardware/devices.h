@@ -1,0 +1,68 @@
+#pragma once
+// The device interfaces of a scanning rig. Backends: sim/ (the simulated rig, the default),
+// and, later, aravis/ (GigE Vision / USB3 Vision camera) and gpio/ (libgpiod lines).
+// Every call either does what it says or throws core::RuntimeError with a message naming the
+// device and what failed; none of them blocks without a timeout.
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "core/image/image.h"
+
+namespace colorscan::hw {
+
+struct Picture {
+  core::Image8 image;
+  core::PixelFormat format = core::PixelFormat::kMono8;
+  double exposure_us = 0;
+  std::uint64_t frame_id = 0;       // increases by one per picture of this camera
+  std::uint64_t timestamp_ns = 0;   // camera clock
+};
+
+class Camera {
+ public:
+  virtual ~Camera() = default;
+  virtual std::string Id() const = 0;
+  virtual int WidthPx() const = 0;
+  virtual int HeightPx() const = 0;
+  virtual double ExposureUs() const = 0;
+  virtual void SetExposureUs(double exposure_us) = 0;
+  // Takes one picture (software trigger). Throws core::RuntimeError on timeout or fault.
+  virtual Picture Grab(std::chrono::milliseconds timeout) = 0;
+};
+
+class Laser {
+ public:
+  virtual ~Laser() = default;
+  virtual void SetOn(bool on) = 0;
+  virtual bool IsOn() const = 0;
+};
+
+// The motor-driven filter in front of the lens: open for color pictures, closed (passing only
+// the laser's wavelength) for laser pictures.
+class Filter {
+ public:
+  enum class Position { kOpen, kClosed };
+  virtual ~Filter() = default;
+  virtual void MoveTo(Position position) = 0;  // returns once the filter has settled
+  virtual Position CurrentPosition() const = 0;
+};
+
+// The stepper that turns the laser plane; positions in (micro)steps from home.
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  virtual void MoveTo(int step) = 0;  // returns once the motor has settled
+  virtual int CurrentStep() const = 0;
+};
+
+// Whoever turns the object between frames: the operator on a manual rig, a turntable, or the
+// simulator (which turns and sometimes flips the object by amounts nobody else is told).
+class ObjectPositioner {
+ public:
+  virtual ~ObjectPositioner() = default;
+  virtual void PlaceForFrame(int frame_index) = 0;
+};
+
+}  // namespace colorscan::hw

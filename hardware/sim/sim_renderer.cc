@@ -1,0 +1,201 @@
+#include "hardware/sim/sim_renderer.h"
+
+#include <cmath>
+#include <random>
+
+#include <Eigen/Geometry>
+
+#include "core/camera/camera_model.h"
+
+namespace colorscan::hw::sim {
+namespace {
+
+constexpr int kNoiseTableBits = 22;
+
+// The mean of a Gaussian line profile exp(-s^2 / 2 sigma^2) over one pixel, across which the
+// distance s to the light plane changes by `ds_per_px` (the pixel integrates the light it
+// receives, which keeps the simulated line centre exact even when it is only ~2 px wide).
+double PixelIntegratedProfile(double s, double ds_per_px, double sigma) {
+  const double g = std::abs(ds_per_px);
+  if (g < 1e-6 * sigma) return std::exp(-0.5 * s * s / (sigma * sigma));
+  const double k = 1.0 / (std::sqrt(2.0) * sigma);
+  return std::sqrt(M_PI / 2) * sigma / g * (std::erf((s + g / 2) * k) - std::erf((s - g / 2) * k));
+}
+
+std::uint64_t Mix64(std::uint64_t x) {  // splitmix64 finalizer
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+SimRenderer::SimRenderer(const SimRigConfig& rig, const core::Calibration& truth)
+    : rig_(rig),
+      truth_(truth),
+      world_from_camera_(truth.camera_from_world.inverse()),
+      width_(rig.camera.width_px),
+      height_(rig.camera.height_px) {
+  std::mt19937_64 generator(12345);
+  std::normal_distribution<float> normal(0.f, 1.f);
+  noise_table_.resize(std::size_t{1} << kNoiseTableBits);
+  for (float& n : noise_table_) n = normal(generator);
+}
+
+core::PixelFormat SimRenderer::Format() const {
+  return rig_.camera.bayer ? core::PixelFormat::kBayerRG8 : core::PixelFormat::kMono8;
+}
+
+int SimRenderer::Channel(int u, int v) const {
+  if (!rig_.camera.bayer) return -1;
+  if (v % 2 == 0) return u % 2 == 0 ? 0 : 1;  // R G
+  return u % 2 == 0 ? 1 : 2;                  // G B
+}
+
+float SimRenderer::SiteValue(const Eigen::Vector3f& rgb, int channel) const {
+  if (channel >= 0) return rgb[channel];
+  return 0.25f * rgb[0] + 0.5f * rgb[1] + 0.25f * rgb[2];
+}
+
+void SimRenderer::PrepareView(const RayScene& scene) {
+  const auto& k = truth_.camera;
+  const Eigen::Vector3d camera_center = world_from_camera_.translation();
+  const Eigen::Matrix3d world_from_camera_rotation = world_from_camera_.linear();
+  const Eigen::Vector3d emitter = truth_.laser.rotating->axis_point_mm;
+  const Eigen::Vector3d look_at(rig_.camera.look_at_mm[0], rig_.camera.look_at_mm[1], rig_.camera.look_at_mm[2]);
+  const double reference_distance = (look_at - emitter).norm();
+  view_.assign(std::size_t(width_) * height_, PixelView{});
+
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int v = 0; v < height_; ++v) {
+    for (int u = 0; u < width_; ++u) {
+      PixelView& p = view_[std::size_t(v) * width_ + u];
+      const Eigen::Vector3d ray = world_from_camera_rotation * core::PixelRay(k, {double(u), double(v)});
+      const SurfaceHit hit = scene.Intersect(camera_center, ray);
+      if (!hit.hit) continue;
+      p.hit = true;
+      p.point_mm = hit.point_mm;
+      p.albedo = hit.albedo.cast<float>();
+      // How the surface point moves per pixel along the row, on the tangent plane:
+      // X(u) = C + t(u) r(u), t(u) = N.(X - C) / N.r(u).
+      const Eigen::Vector3d ray_left = world_from_camera_rotation * core::PixelRay(k, {u - 0.5, double(v)});
+      const Eigen::Vector3d ray_right = world_from_camera_rotation * core::PixelRay(k, {u + 0.5, double(v)});
+      const double n_dot_r = hit.normal.dot(ray);
+      if (std::abs(n_dot_r) > 1e-9) {
+        const Eigen::Vector3d dr = ray_right - ray_left;
+        const double dt = -hit.t * hit.normal.dot(dr) / n_dot_r;
+        Eigen::Vector3d dx = dt * ray + hit.t * dr;
+        if (dx.norm() > 10.0) dx *= 10.0 / dx.norm();  // grazing: the line smears out anyway
+        p.d_point_du = dx.cast<float>();
+      }
+      // Laser light: the surface must face the emitter and see it unobstructed.
+      const Eigen::Vector3d to_emitter = emitter - hit.point_mm;
+      const double cos_incidence = hit.normal.dot(to_emitter.normalized());
+      if (cos_incidence > 0 && !scene.Occluded(hit.point_mm, emitter))
+        p.laser_gain = float(cos_incidence * reference_distance / to_emitter.norm());
+    }
+  }
+  BucketPixelsBySteps();
+}
+
+void SimRenderer::BucketPixelsBySteps() {
+  const core::RotatingPlaneModel& model = *truth_.laser.rotating;
+  const Eigen::Vector3d n0 = model.plane_at_zero.head<3>();
+  const Eigen::Vector3d m0 = n0.cross(model.axis_dir);  // in plane 0, away from the axis
+  const double step_rad = model.step_deg * M_PI / 180;
+  const double reach_mm = 5 * rig_.laser.line_sigma_mm;
+  const int first = rig_.stepper.first_step, count = rig_.stepper.step_count;
+  pixels_of_step_.assign(count, {});
+  for (std::size_t i = 0; i < view_.size(); ++i) {
+    const PixelView& p = view_[i];
+    if (!p.hit || p.laser_gain <= 0) continue;
+    // The plane of step k is at angle k * step about the axis; this point at angle beta:
+    // its distance to plane k is r sin(beta - k step).
+    const Eigen::Vector3d w = p.point_mm - model.axis_point_mm;
+    const double beta = std::atan2(n0.dot(w), m0.dot(w));
+    const double r = (w - w.dot(model.axis_dir) * model.axis_dir).norm();
+    if (r < 1.0) continue;
+    const double center_step = beta / step_rad;
+    const double half_range = (reach_mm + p.d_point_du.norm()) / (r * step_rad) + 1;
+    const int lo = std::max(first, int(std::floor(center_step - half_range)));
+    const int hi = std::min(first + count - 1, int(std::ceil(center_step + half_range)));
+    for (int step = lo; step <= hi; ++step) pixels_of_step_[step - first].push_back(std::int32_t(i));
+  }
+}
+
+std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
+  const auto& cam = rig_.camera;
+  const double ambient_t = lighting.filter_closed ? rig_.filter.ambient_transmission : 1.0;
+  const double laser_t = lighting.filter_closed ? rig_.filter.laser_transmission : 1.0;
+  std::vector<float> signal(std::size_t(width_) * height_);
+  const Eigen::Vector3f white(float(cam.color_white_dn[0] - cam.black_level_dn),
+                              float(cam.color_white_dn[1] - cam.black_level_dn),
+                              float(cam.color_white_dn[2] - cam.black_level_dn));
+  const Eigen::Vector3f background = Eigen::Vector3f::Constant(float(rig_.ambient_background));
+  // Uniform diffuse light: the radiance is the albedo times a constant, whatever the normal.
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < height_; ++v)
+    for (int u = 0; u < width_; ++u) {
+      const std::size_t i = std::size_t(v) * width_ + u;
+      const Eigen::Vector3f rgb = (view_[i].hit ? view_[i].albedo : background).cwiseProduct(white);
+      signal[i] = float(ambient_t * lighting.exposure_scale) * SiteValue(rgb, Channel(u, v));
+    }
+  const int index = lighting.laser_step - rig_.stepper.first_step;
+  if (!lighting.laser_on || index < 0 || index >= int(pixels_of_step_.size())) return signal;
+
+  const Eigen::Vector4d plane = truth_.laser.rotating->PlaneAtStep(lighting.laser_step);
+  const Eigen::Vector3d normal = plane.head<3>();
+  const Eigen::Vector3f response(float(rig_.laser.sensor_response_rgb[0]), float(rig_.laser.sensor_response_rgb[1]),
+                                 float(rig_.laser.sensor_response_rgb[2]));
+  const double peak = rig_.laser.peak_dn * laser_t * lighting.exposure_scale;
+  for (std::int32_t i : pixels_of_step_[index]) {
+    const PixelView& p = view_[i];
+    const double s = normal.dot(p.point_mm) + plane[3];
+    const double ds_du = normal.dot(p.d_point_du.cast<double>());
+    const double profile = PixelIntegratedProfile(s, ds_du, rig_.laser.line_sigma_mm);
+    // A red laser: the surface returns its red reflectance; the sensor sites see it through
+    // their color filters' response at the laser's wavelength.
+    const int u = i % width_, v = i / width_;
+    const int channel = Channel(u, v);
+    const float site_response = channel >= 0 ? response[channel] : response[0];
+    signal[i] += float(peak * profile * p.laser_gain * p.albedo[0] * site_response);
+  }
+  return signal;
+}
+
+core::Image8 SimRenderer::Render(const Lighting& lighting, std::uint64_t picture_index) const {
+  const std::vector<float> signal = ExpectedSignal(lighting);
+  const auto& cam = rig_.camera;
+  const float electrons_per_dn = float(cam.full_well_e / 255.0);
+  const float read_noise_e = float(cam.read_noise_e);
+  const float black = float(cam.black_level_dn);
+  const std::size_t mask = noise_table_.size() - 1;
+  core::Image8 image(width_, height_, 1);
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < height_; ++v) {
+    // A fresh, independent run of the noise table for every row of every picture.
+    std::size_t n = Mix64(picture_index * 1000003ull + std::uint64_t(v)) & mask;
+    std::uint8_t* out = image.row(v);
+    const float* in = signal.data() + std::size_t(v) * width_;
+    for (int u = 0; u < width_; ++u) {
+      float electrons = std::max(0.f, in[u]) * electrons_per_dn;
+      if (cam.noise) {
+        electrons += std::sqrt(electrons) * noise_table_[n] + read_noise_e * noise_table_[(n + 1) & mask];
+        n = (n + 2) & mask;
+      }
+      const float dn = black + electrons / electrons_per_dn;
+      out[u] = static_cast<std::uint8_t>(std::clamp(std::nearbyint(dn), 0.f, 255.f));
+    }
+  }
+  return image;
+}
+
+bool SimRenderer::SurfacePoint(int u, int v, Eigen::Vector3d* point_mm) const {
+  if (u < 0 || v < 0 || u >= width_ || v >= height_) return false;
+  const PixelView& p = view_[std::size_t(v) * width_ + u];
+  if (p.hit && point_mm) *point_mm = p.point_mm;
+  return p.hit;
+}
+
+}  // namespace colorscan::hw::sim

@@ -1,0 +1,69 @@
+#pragma once
+// Renders the pictures of the simulated camera: the color picture (uniform diffuse light) and
+// the laser pictures (the light plane of stepper step k with a Gaussian profile across it,
+// shadowed where the laser cannot reach), through the lens distortion, on a Bayer RG8 or mono
+// sensor, with shot and read noise, 8-bit.
+//
+// A view is prepared once per object pose (one camera ray per pixel, one shadow ray per hit),
+// so each laser picture only touches the pixels its plane can light.
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/calibration/calibration.h"
+#include "core/image/image.h"
+#include "hardware/sim/ray_scene.h"
+#include "hardware/sim/sim_rig_config.h"
+
+namespace colorscan::hw::sim {
+
+struct Lighting {
+  bool laser_on = false;
+  int laser_step = 0;
+  bool filter_closed = false;
+  double exposure_scale = 1.0;  // exposure relative to the rig's configured one
+};
+
+class SimRenderer {
+ public:
+  SimRenderer(const SimRigConfig& rig, const core::Calibration& truth);
+
+  // Casts the view of `scene` (kept by pointer until the next call). Call again after the
+  // object moved.
+  void PrepareView(const RayScene& scene);
+
+  // The expected value above black of every pixel, in DN, before noise and quantization,
+  // for the pixel's own sensor site (Bayer channel or mono).
+  std::vector<float> ExpectedSignal(const Lighting& lighting) const;
+  // The picture the camera delivers: expected signal + shot and read noise, 8-bit.
+  core::Image8 Render(const Lighting& lighting, std::uint64_t picture_index) const;
+
+  // The exact surface point seen by a pixel centre, if any (tests compare it with geometry).
+  bool SurfacePoint(int u, int v, Eigen::Vector3d* point_mm) const;
+  core::PixelFormat Format() const;
+
+ private:
+  struct PixelView {
+    Eigen::Vector3d point_mm;   // world
+    Eigen::Vector3f d_point_du;  // mm per pixel along the image row, on the tangent plane
+    Eigen::Vector3f albedo;      // linear RGB
+    float laser_gain = 0;        // cos(incidence) * distance falloff; 0 when shadowed
+    bool hit = false;
+  };
+
+  int Channel(int u, int v) const;  // 0, 1, 2 = R, G, B; -1 = mono
+  float SiteValue(const Eigen::Vector3f& rgb, int channel) const;
+  void BucketPixelsBySteps();
+
+  SimRigConfig rig_;
+  core::Calibration truth_;
+  Eigen::Isometry3d world_from_camera_;
+  int width_, height_;
+  std::vector<PixelView> view_;
+  std::vector<std::vector<std::int32_t>> pixels_of_step_;  // pixels each sweep step can light
+  std::vector<float> noise_table_;                          // standard normal samples
+};
+
+}  // namespace colorscan::hw::sim

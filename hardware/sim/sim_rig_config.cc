@@ -1,0 +1,226 @@
+#include "hardware/sim/sim_rig_config.h"
+
+#include <set>
+
+#include <Eigen/Geometry>
+
+#include "core/common/errors.h"
+#include "core/io/json_fields.h"
+
+namespace colorscan::hw::sim {
+namespace {
+
+using core::Json;
+using core::JsonFields;
+
+// resources/rigs/sim-default.json, compiled in so the binaries run from anywhere.
+const char* const kDefaultRigJson =
+#include "sim_default_rig.inc"
+    ;
+
+// Refuses fields this version does not know: a typo must not silently fall back to a default.
+void CheckKnownKeys(const JsonFields& f, const Json& object, const std::string& path,
+                    const std::set<std::string>& known) {
+  if (!object.is_object()) f.Fail(path, "an object");
+  for (const auto& [key, value] : object.items()) {
+    if (!known.count(key)) f.Fail(JsonFields::Join(path, key), "one of the known fields (this one is unknown)");
+  }
+}
+
+template <std::size_t N>
+void ReadArray(const JsonFields& f, const Json& section, const std::string& path, const char* key,
+               std::array<double, N>& out, double min, double max) {
+  if (!section.contains(key)) return;
+  const std::string field = path + "." + key;
+  const auto values = f.Numbers(section[key], field, N);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (values[i] < min || values[i] > max)
+      f.Fail(field + "[" + std::to_string(i) + "]", "from " + Json(min).dump() + " to " + Json(max).dump());
+    out[i] = values[i];
+  }
+}
+
+void ReadNumber(const JsonFields& f, const Json& section, const std::string& path, const char* key,
+                double& out, double min, double max) {
+  if (section.contains(key)) out = f.NumberIn(section[key], path + "." + key, min, max);
+}
+
+void ReadInteger(const JsonFields& f, const Json& section, const std::string& path, const char* key,
+                 int& out, int min, int max) {
+  if (section.contains(key)) out = f.Integer(section[key], path + "." + key, min, max);
+}
+
+void CheckBackend(const JsonFields& f, const Json& section, const std::string& path) {
+  if (!section.contains("backend")) return;
+  const std::string backend = f.String(section["backend"], path + ".backend");
+  if (backend != "sim")
+    f.Fail(path + ".backend", "\"sim\" (this colorscan build has only the simulated backend; got \"" + backend + "\")");
+}
+
+void ParseCamera(const JsonFields& f, const Json& s, SimCameraConfig& c) {
+  CheckKnownKeys(f, s, "camera",
+                 {"backend", "width_px", "height_px", "pixel_um", "focal_mm", "f_number", "principal_offset_px",
+                  "distortion", "look_at_mm", "distance_mm", "azimuth_deg", "elevation_deg", "pixel_format",
+                  "black_level_dn", "full_well_e", "read_noise_e", "noise", "color_white_dn", "exposure_us"});
+  CheckBackend(f, s, "camera");
+  ReadInteger(f, s, "camera", "width_px", c.width_px, 16, 8192);
+  ReadInteger(f, s, "camera", "height_px", c.height_px, 16, 8192);
+  if (c.width_px % 2 || c.height_px % 2) f.Fail("camera.width_px", "even sizes (a Bayer mosaic has 2x2 cells)");
+  ReadNumber(f, s, "camera", "pixel_um", c.pixel_um, 0.5, 50);
+  ReadNumber(f, s, "camera", "focal_mm", c.focal_mm, 1, 500);
+  ReadNumber(f, s, "camera", "f_number", c.f_number, 0.7, 64);
+  ReadArray(f, s, "camera", "principal_offset_px", c.principal_offset_px, -500, 500);
+  ReadArray(f, s, "camera", "distortion", c.distortion, -2, 2);
+  ReadArray(f, s, "camera", "look_at_mm", c.look_at_mm, -1e4, 1e4);
+  ReadNumber(f, s, "camera", "distance_mm", c.distance_mm, 50, 1e4);
+  ReadNumber(f, s, "camera", "azimuth_deg", c.azimuth_deg, -360, 360);
+  ReadNumber(f, s, "camera", "elevation_deg", c.elevation_deg, -89, 89);
+  if (s.contains("pixel_format")) {
+    const std::string format = f.String(s["pixel_format"], "camera.pixel_format");
+    if (format != "BayerRG8" && format != "Mono8") f.Fail("camera.pixel_format", "\"BayerRG8\" or \"Mono8\"");
+    c.bayer = format == "BayerRG8";
+  }
+  ReadNumber(f, s, "camera", "black_level_dn", c.black_level_dn, 0, 64);
+  ReadNumber(f, s, "camera", "full_well_e", c.full_well_e, 100, 1e7);
+  ReadNumber(f, s, "camera", "read_noise_e", c.read_noise_e, 0, 1000);
+  if (s.contains("noise")) c.noise = f.Bool(s["noise"], "camera.noise");
+  ReadArray(f, s, "camera", "color_white_dn", c.color_white_dn, 16, 255);
+  for (double w : c.color_white_dn)
+    if (w <= c.black_level_dn + 8) f.Fail("camera.color_white_dn", "well above camera.black_level_dn");
+  ReadNumber(f, s, "camera", "exposure_us", c.exposure_us, 1, 1e7);
+}
+
+void ParseLaser(const JsonFields& f, const Json& s, SimLaserConfig& l) {
+  CheckKnownKeys(f, s, "laser", {"backend", "wavelength_nm", "offset_right_mm", "line_sigma_mm", "peak_dn",
+                                 "sensor_response_rgb"});
+  CheckBackend(f, s, "laser");
+  double wavelength_nm = 650;
+  ReadNumber(f, s, "laser", "wavelength_nm", wavelength_nm, 380, 1100);
+  ReadNumber(f, s, "laser", "offset_right_mm", l.offset_right_mm, -2000, 2000);
+  if (std::abs(l.offset_right_mm) < 10) f.Fail("laser.offset_right_mm", "at least 10 mm away from the camera");
+  ReadNumber(f, s, "laser", "line_sigma_mm", l.line_sigma_mm, 0.01, 10);
+  ReadNumber(f, s, "laser", "peak_dn", l.peak_dn, 1, 10000);
+  ReadArray(f, s, "laser", "sensor_response_rgb", l.sensor_response_rgb, 0, 1);
+}
+
+void ParseStepper(const JsonFields& f, const Json& s, SimStepperConfig& st) {
+  CheckKnownKeys(f, s, "stepper", {"backend", "full_steps_per_rev", "microsteps", "gear_ratio", "first_step",
+                                   "step_count"});
+  CheckBackend(f, s, "stepper");
+  ReadInteger(f, s, "stepper", "full_steps_per_rev", st.full_steps_per_rev, 4, 10000);
+  ReadInteger(f, s, "stepper", "microsteps", st.microsteps, 1, 256);
+  ReadNumber(f, s, "stepper", "gear_ratio", st.gear_ratio, 0.01, 1000);
+  ReadInteger(f, s, "stepper", "first_step", st.first_step, -1000000, 1000000);
+  ReadInteger(f, s, "stepper", "step_count", st.step_count, 1, 100000);
+}
+
+void ParseFilter(const JsonFields& f, const Json& s, SimFilterConfig& fi) {
+  CheckKnownKeys(f, s, "filter", {"backend", "laser_transmission", "ambient_transmission"});
+  CheckBackend(f, s, "filter");
+  ReadNumber(f, s, "filter", "laser_transmission", fi.laser_transmission, 0, 1);
+  ReadNumber(f, s, "filter", "ambient_transmission", fi.ambient_transmission, 0, 1);
+}
+
+SimRigConfig Parse(const std::string& text, const std::string& source, SimRigConfig rig) {
+  const JsonFields f(source);
+  const Json root = f.Parse(text);
+  CheckKnownKeys(f, root, "(top level)",
+                 {"format", "version", "name", "comment", "camera", "laser", "stepper", "filter", "scene", "effects"});
+  if (f.String(f.Get(root, "format", ""), "format") != "colorscan-rig") f.Fail("format", "\"colorscan-rig\"");
+  if (f.Integer(f.Get(root, "version", ""), "version", 0, 1000) != 1) f.Fail("version", "1");
+  if (root.contains("name")) rig.name = f.String(root["name"], "name");
+  if (root.contains("camera")) ParseCamera(f, root["camera"], rig.camera);
+  if (root.contains("laser")) ParseLaser(f, root["laser"], rig.laser);
+  if (root.contains("stepper")) ParseStepper(f, root["stepper"], rig.stepper);
+  if (root.contains("filter")) ParseFilter(f, root["filter"], rig.filter);
+  if (root.contains("scene")) {
+    const Json& s = root["scene"];
+    CheckKnownKeys(f, s, "scene", {"ambient_background", "support"});
+    ReadNumber(f, s, "scene", "ambient_background", rig.ambient_background, 0, 1);
+    if (s.contains("support")) {
+      const std::string support = f.String(s["support"], "scene.support");
+      if (support != "plinth" && support != "none") f.Fail("scene.support", "\"plinth\" or \"none\"");
+      rig.support = support == "plinth";
+    }
+  }
+  if (root.contains("effects")) {
+    const Json& e = root["effects"];
+    CheckKnownKeys(f, e, "effects", {"speckle", "microstep_error", "filter_shift"});
+    if (e.contains("speckle")) rig.speckle = f.Bool(e["speckle"], "effects.speckle");
+    if (e.contains("microstep_error")) rig.microstep_error = f.Bool(e["microstep_error"], "effects.microstep_error");
+    if (e.contains("filter_shift")) rig.filter_shift = f.Bool(e["filter_shift"], "effects.filter_shift");
+  }
+  return rig;
+}
+
+Eigen::Vector3d ToVector(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+}  // namespace
+
+core::Calibration SimRigConfig::TrueCalibration() const {
+  core::Calibration cal;
+  // Camera: pinhole with the configured lens, pixel centres at integer coordinates.
+  auto& k = cal.camera;
+  k.width_px = camera.width_px;
+  k.height_px = camera.height_px;
+  k.fx_px = k.fy_px = camera.focal_mm / (camera.pixel_um * 1e-3);
+  k.cx_px = (camera.width_px - 1) / 2.0 + camera.principal_offset_px[0];
+  k.cy_px = (camera.height_px - 1) / 2.0 + camera.principal_offset_px[1];
+  k.distortion = camera.distortion;
+
+  // Camera pose: at distance_mm from look_at, seen from (azimuth, elevation), z up in the world.
+  const double az = camera.azimuth_deg * M_PI / 180, el = camera.elevation_deg * M_PI / 180;
+  const Eigen::Vector3d target = ToVector(camera.look_at_mm);
+  const Eigen::Vector3d toward_camera(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el));
+  const Eigen::Vector3d center = target + camera.distance_mm * toward_camera;
+  const Eigen::Vector3d z_axis = -toward_camera;
+  const Eigen::Vector3d x_axis = z_axis.cross(Eigen::Vector3d::UnitZ()).normalized();  // right
+  const Eigen::Vector3d y_axis = z_axis.cross(x_axis);                                 // down
+  Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
+  world_from_camera.linear() << x_axis, y_axis, z_axis;
+  world_from_camera.translation() = center;
+  cal.camera_from_world = world_from_camera.inverse();
+
+  // Laser: beside the camera, turning about the camera's up direction; the middle step of the
+  // sweep aims at look_at. Every plane holds the axis (the paper's Fig. 3).
+  const Eigen::Vector3d emitter = center + laser.offset_right_mm * x_axis;
+  const Eigen::Vector3d axis = -y_axis;
+  Eigen::Vector3d to_target = target - emitter;
+  to_target = (to_target - to_target.dot(axis) * axis).normalized();
+  const double step_rad = stepper.StepDeg() * M_PI / 180;
+  const int middle_step = stepper.first_step + stepper.step_count / 2;
+  const Eigen::Vector3d along_at_zero = Eigen::AngleAxisd(-middle_step * step_rad, axis) * to_target;
+  const Eigen::Vector3d normal_at_zero = axis.cross(along_at_zero).normalized();
+  core::RotatingPlaneModel model;
+  model.axis_point_mm = emitter;
+  model.axis_dir = axis;
+  model.plane_at_zero << normal_at_zero, -normal_at_zero.dot(emitter);
+  model.step_deg = stepper.StepDeg();
+  model.first_step = stepper.first_step;
+  cal.laser.rotating = model;
+  cal.laser.first_step = stepper.first_step;
+  for (int i = 0; i < stepper.step_count; ++i) cal.laser.planes.push_back(model.PlaneAtStep(stepper.first_step + i));
+
+  cal.color.black_dn = camera.black_level_dn;
+  cal.color.white_dn = ToVector(camera.color_white_dn);
+  return cal;
+}
+
+SimRigConfig DefaultSimRig() { return Parse(kDefaultRigJson, "resources/rigs/sim-default.json", SimRigConfig{}); }
+
+SimRigConfig SimRigByName(const std::string& name) {
+  SimRigConfig rig = DefaultSimRig();
+  if (name == "sim") return rig;
+  if (name == "sim:ideal") {
+    rig.name = "sim-ideal";
+    rig.speckle = rig.microstep_error = rig.filter_shift = false;
+    return rig;
+  }
+  throw core::InputError("unknown simulated rig '" + name + "' (expected sim, sim:ideal or a rig JSON file)");
+}
+
+SimRigConfig ParseSimRig(const std::string& json_text, const std::string& source_name) {
+  return Parse(json_text, source_name, DefaultSimRig());
+}
+
+}  // namespace colorscan::hw::sim

@@ -1,0 +1,73 @@
+#pragma once
+// The settings of a simulated rig (resources/rigs/sim-default.json documents every field),
+// and the exact geometry that follows from them: the true calibration of the simulator.
+
+#include <array>
+#include <string>
+
+#include "core/calibration/calibration.h"
+
+namespace colorscan::hw::sim {
+
+struct SimCameraConfig {
+  int width_px = 1280, height_px = 1024;
+  double pixel_um = 5.3;
+  double focal_mm = 16.0;
+  double f_number = 4.0;
+  std::array<double, 2> principal_offset_px{0, 0};  // from the image centre
+  std::array<double, 5> distortion{0, 0, 0, 0, 0};  // k1, k2, p1, p2, k3
+  std::array<double, 3> look_at_mm{0, 0, 0};
+  double distance_mm = 420;
+  double azimuth_deg = 45, elevation_deg = 25;  // of the camera, seen from look_at
+  bool bayer = true;                  // BayerRG8, else Mono8
+  double black_level_dn = 4;
+  double full_well_e = 10000;         // electrons at 255 DN
+  double read_noise_e = 6;
+  bool noise = true;                  // shot and read noise (tests of the geometry turn it off)
+  std::array<double, 3> color_white_dn{222, 226, 218};  // a white surface in the color picture
+  double exposure_us = 8000;
+};
+
+struct SimLaserConfig {
+  double offset_right_mm = 200;   // laser beside the camera, along the camera's x axis
+  double line_sigma_mm = 0.15;    // Gaussian profile across the light plane
+  double peak_dn = 210;           // a white surface facing the laser, at the line centre
+  std::array<double, 3> sensor_response_rgb{1.0, 0.08, 0.03};  // camera channels at 650 nm
+};
+
+struct SimStepperConfig {
+  int full_steps_per_rev = 200;
+  int microsteps = 16;
+  double gear_ratio = 2.0;
+  int first_step = 0;
+  int step_count = 390;
+  double StepDeg() const { return 360.0 / (full_steps_per_rev * microsteps * gear_ratio); }
+};
+
+struct SimFilterConfig {
+  double laser_transmission = 0.92;
+  double ambient_transmission = 0.01;
+};
+
+struct SimRigConfig {
+  std::string name = "sim-default";
+  SimCameraConfig camera;
+  SimLaserConfig laser;
+  SimStepperConfig stepper;
+  SimFilterConfig filter;
+  double ambient_background = 0.02;  // reflectance of what lies behind the scene
+  bool support = true;               // the plinth the object rests on
+  bool speckle = false, microstep_error = false, filter_shift = false;  // later issues
+
+  // The exact calibration of this rig (camera, every laser plane of the sweep, color response).
+  core::Calibration TrueCalibration() const;
+};
+
+// The default rig (resources/rigs/sim-default.json, compiled in).
+SimRigConfig DefaultSimRig();
+// "sim" or "sim:ideal" (the default without speckle, microstep errors and filter shift).
+SimRigConfig SimRigByName(const std::string& name);
+// Parses a rig JSON whose devices are all "sim". Throws core::InputError naming the field.
+SimRigConfig ParseSimRig(const std::string& json_text, const std::string& source_name);
+
+}  // namespace colorscan::hw::sim

@@ -1,0 +1,84 @@
+#pragma once
+// The simulated world behind the sim devices: the rig, the object and its support, where the
+// object lies in each frame, and the state of the laser, filter and stepper. The devices
+// (sim_devices.h) change the state; the camera renders what the state shows.
+// Ground truth (true calibration, object mesh, support, poses) is written for accuracy
+// measurement only; no processing command reads it (docs CLI.md).
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "core/calibration/calibration.h"
+#include "core/geometry/point_cloud.h"
+#include "core/image/image.h"
+#include "hardware/sim/sim_rig_config.h"
+
+namespace colorscan::hw::sim {
+
+class RayScene;
+class SimRenderer;
+
+class SimWorld {
+ public:
+  // `object` is in object coordinates (mm); `seed` picks the object's placement per frame.
+  SimWorld(SimRigConfig rig, core::TriangleMesh object, unsigned seed);
+  ~SimWorld();
+
+  const SimRigConfig& rig() const { return rig_; }
+  const core::Calibration& true_calibration() const { return truth_; }
+  const core::TriangleMesh& object() const { return object_; }
+  const std::optional<core::TriangleMesh>& support() const { return support_; }
+
+  // Where the object lies in frame i: turned about the vertical, sometimes flipped over,
+  // slightly tilted, resting on the support. Deterministic for a seed.
+  Eigen::Isometry3d WorldFromObject(int frame_index) const;
+  // The object mesh moved into world coordinates for a frame.
+  core::TriangleMesh ObjectInWorld(int frame_index) const;
+
+  void PlaceObjectForFrame(int frame_index);
+  int current_frame() const;
+  void SetLaserOn(bool on);
+  bool laser_on() const;
+  void SetFilterClosed(bool closed);
+  bool filter_closed() const;
+  void SetLaserStep(int step);
+  int laser_step() const;
+
+  // A picture of the current state, for a camera exposure of exposure_us.
+  core::Image8 TakePicture(double exposure_us);
+  core::PixelFormat pixel_format() const;
+
+  // PROJECT/ground_truth/: calibration.json, object.ply, support.ply, poses.json.
+  void WriteGroundTruth(const std::string& directory, int frame_count) const;
+
+  // The renderer of the current frame (tests read the exact signal and surface points).
+  const SimRenderer& renderer() const { return *renderer_; }
+
+ private:
+  void RebuildScene();
+
+  SimRigConfig rig_;
+  core::Calibration truth_;
+  core::TriangleMesh object_;
+  std::optional<core::TriangleMesh> support_;
+  unsigned seed_;
+
+  mutable std::mutex mutex_;
+  int frame_ = 0;
+  bool laser_on_ = false;
+  bool filter_closed_ = false;
+  int laser_step_ = 0;
+  std::uint64_t pictures_taken_ = 0;
+  std::unique_ptr<RayScene> scene_;
+  std::unique_ptr<SimRenderer> renderer_;
+};
+
+// Loads a mesh for the simulator (PLY or OBJ with vertex colors or a texture), checks that it
+// has faces and a plausible size. Throws core::InputError naming the file and the problem.
+core::TriangleMesh LoadObjectMesh(const std::string& path);
+
+}  // namespace colorscan::hw::sim

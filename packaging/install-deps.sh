@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs every build, test and run dependency of colorscan from Debian 12's packages.
+# Idempotent and non-interactive: run it as root (or through sudo) as often as you like.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build ccache pkg-config git
+  # Qt 6 (Widgets, OpenGL widgets, Test) for the workstation
+  qt6-base-dev libqt6opengl6-dev qt6-base-dev-tools
+  # VTK 9 for the 3D viewport (only its non-Qt modules are linked)
+  libvtk9-dev
+  # maths and imaging for the core engine
+  libeigen3-dev libopencv-dev
+  # camera (GigE Vision / USB3 Vision) and GPIO
+  libaravis-dev aravis-tools-cli libusb-1.0-0-dev libgpiod-dev gpiod
+  # small libraries: JSON files, command line, logging, k-d trees
+  nlohmann-json3-dev libcli11-dev libspdlog-dev libnanoflann-dev
+  # ray casting for the simulated rig, OBJ reading
+  libembree-dev libtinyobjloader-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # GUI tests under a virtual X server with software OpenGL, and screenshots
+  xvfb xauth libgl1-mesa-dri mesa-utils imagemagick
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
