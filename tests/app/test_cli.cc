@@ -1,0 +1,118 @@
+// colorscan-cli as a user meets it: exit codes (docs CLI.md), messages that name the problem,
+// and nothing overwritten on bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/io/atomic_file.h"
+#include "core/io/ply.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code;
+  std::string out, err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           (std::string("colorscan_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun RunCli(const std::string& arguments, const std::string& prefix = "") const {
+    const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
+    const std::string command = prefix + COLORSCAN_CLI + std::string(" ") + arguments + " > " + out + " 2> " + err;
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Read(out), Read(err)};
+  }
+  static std::string Read(const std::string& path) {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), {}};
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpListsTheCommands) {
+  const CliRun r = RunCli("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* command : {"scan", "info", "demo"}) EXPECT_NE(r.out.find(command), std::string::npos) << command;
+  EXPECT_EQ(RunCli("scan --help").exit_code, 0);
+}
+
+TEST_F(Cli, BadUsageExitsWithTwoAndSaysWhy) {
+  CliRun r = RunCli("scan --out " + Path("p") + " --bogus");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
+  r = RunCli("scan --out " + Path("p") + " --frames 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
+  r = RunCli("scan --rig warp-drive --out " + Path("p"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("warp-drive"), std::string::npos) << r.err;
+  EXPECT_EQ(RunCli("").exit_code, 2);
+  EXPECT_FALSE(fs::exists(Path("p")));  // nothing was created on bad input
+}
+
+TEST_F(Cli, ANonEmptyOutputFolderIsNotOverwritten) {
+  fs::create_directories(Path("project"));
+  std::ofstream(Path("project/project.json")) << "my earlier scan";
+  const CliRun r = RunCli("scan --frames 1 --out " + Path("project"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_EQ(colorscan::core::ReadWholeFile(Path("project/project.json")), "my earlier scan");
+}
+
+TEST_F(Cli, BadInputFilesAreNamed) {
+  std::ofstream(Path("cal.json")) << "{\"format\": \"colorscan-calibration\", \"version\": 1}";
+  CliRun r = RunCli("scan --calibration " + Path("cal.json") + " --out " + Path("p"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cal.json"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("camera"), std::string::npos) << r.err;
+  r = RunCli("scan --object " + Path("missing.obj") + " --out " + Path("p"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing.obj"), std::string::npos) << r.err;
+  r = RunCli("info " + Path("nothing.ply"));
+  EXPECT_EQ(r.exit_code, 2);
+  std::ofstream(Path("broken.ply")) << "ply\nformat ascii 1.0\nelement vertex 3\n";
+  r = RunCli("info " + Path("broken.ply"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("broken.ply"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, ScanWritesAFrameThatInfoDescribes) {
+  const CliRun scan = RunCli("scan --rig sim --frames 1 --stride 8 --quiet --out " + Path("p"));
+  ASSERT_EQ(scan.exit_code, 0) << scan.err;
+  const colorscan::core::PointCloud frame = colorscan::core::ReadPly(Path("p/frames/frame_000.ply"));
+  EXPECT_GT(frame.size(), 5000u);
+  EXPECT_TRUE(frame.has_colors());
+  const CliRun info = RunCli("info " + Path("p/frames/frame_000.ply"));
+  EXPECT_EQ(info.exit_code, 0);
+  EXPECT_NE(info.out.find("points: " + std::to_string(frame.size())), std::string::npos) << info.out;
+  EXPECT_EQ(RunCli("info " + Path("p")).exit_code, 0);
+  EXPECT_EQ(RunCli("info " + Path("p/calibration.json")).exit_code, 0);
+}
+
+TEST_F(Cli, InterruptStopsCleanlyWith130AndKeepsTheProjectReadable) {
+  // SIGINT two seconds in, mid-way through a 20-frame scan.
+  const CliRun r = RunCli("scan --rig sim --frames 20 --stride 4 --quiet --out " + Path("p"), "timeout --preserve-status -s INT 2 ");
+  EXPECT_EQ(r.exit_code, 130) << r.err;
+  EXPECT_NE(r.err.find("laser off"), std::string::npos) << r.err;
+  const CliRun info = RunCli("info " + Path("p"));
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  // Every frame the manifest names is complete on disk; no partial file is left behind.
+  for (const auto& entry : fs::directory_iterator(Path("p/frames")))
+    EXPECT_EQ(entry.path().extension(), ".ply") << entry.path();
+}
+
+}  // namespace

@@ -1,0 +1,25 @@
+# GUI tests of ui/ (ctest label "gui"). They need an X server with OpenGL: ctest starts a
+# virtual one with xvfb-run (Mesa's llvmpipe renders). QT_QPA_PLATFORM=offscreen is no
+# substitute: it cannot host a QOpenGLWidget.
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets OpenGLWidgets Test)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+
+add_executable(test_ui
+  pixel_census.cc
+  pixel_census.h
+  test_cloud_view.cc
+  test_main.cc
+  test_viewport.cc
+)
+target_link_libraries(test_ui PRIVATE colorscan_ui colorscan_core Qt6::Test GTest::gtest)
+colorscan_warnings(test_ui)
+
+set(colorscan_xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+add_test(NAME test_ui COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui>)
+# The same tests on a "high-DPI" screen (device pixel ratio 2), where a viewport that forgets
+# the ratio draws into a quarter of the widget.
+add_test(NAME test_ui.dpr2 COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui>)
+set_tests_properties(test_ui.dpr2 PROPERTIES ENVIRONMENT "QT_SCALE_FACTOR=2")
+# xvfb-run -a picks a free display number, but two starting at the same moment can pick the
+# same one: tests that start an X server share the "xvfb" lock (ctest -j runs them in turn).
+set_tests_properties(test_ui test_ui.dpr2 PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb)

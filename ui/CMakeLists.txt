@@ -1,0 +1,47 @@
+# colorscan_ui: the Qt 6 Widgets layer (main window, panels, the VTK viewport).
+#
+# Layer rule (ARCHITECTURE.md): ui may link core, hardware and app; nothing below ui links
+# Qt or VTK. Qt is PUBLIC here because ui's headers are Qt classes (app/gui includes them); VTK
+# is PRIVATE and no ui header includes a VTK header, so VTK stops at this folder.
+
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Test)
+
+# Explicit, non-Qt components only: without COMPONENTS, Debian's VTK 9.1 also loads its Qt
+# module, which is built against Qt 5 and must never enter a Qt 6 process (design note QT6-VTK.md).
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore
+  CommonDataModel
+  CommonMath
+  FiltersCore
+  InteractionStyle
+  RenderingCore
+  RenderingOpenGL2
+  RenderingUI  # vtkGenericRenderWindowInteractor
+)
+
+colorscan_library(colorscan_ui
+  main_window.cc
+  main_window.h
+  viewport/cloud_view.cc
+  viewport/cloud_view.h
+  viewport/qt_to_vtk_events.cc
+  viewport/qt_to_vtk_events.h
+  viewport/vtk_viewport.cc
+  viewport/vtk_viewport.h
+)
+set_target_properties(colorscan_ui PROPERTIES AUTOMOC ON)
+
+target_link_libraries(colorscan_ui
+  PUBLIC
+    colorscan_core
+    Qt6::Widgets
+    Qt6::OpenGL
+    Qt6::OpenGLWidgets
+  PRIVATE
+    ${VTK_LIBRARIES}
+)
+
+# Registers VTK's object factories (the OpenGL2 render window, the interaction styles) for
+# the translation units of this target. Without it the viewport stays black and the only
+# sign is a warning about vtkInteractionStyle.
+vtk_module_autoinit(TARGETS colorscan_ui MODULES ${VTK_LIBRARIES})
