@@ -26,6 +26,9 @@ struct ScanArguments {
 };
 
 int RunScan(const ScanArguments& a) {
+  // Signals stop the work cleanly from the very start (opening a rig takes a while).
+  TerminalProgress progress(a.quiet);
+  CancelOnSignal cancel_on_signal(progress);
   // Check all input before touching anything on disk.
   core::Calibration calibration;
   if (!a.calibration.empty()) calibration = core::ReadCalibration(a.calibration);
@@ -44,10 +47,12 @@ int RunScan(const ScanArguments& a) {
                            std::to_string(calibration.camera.width_px) + "x" +
                            std::to_string(calibration.camera.height_px) + " camera, the rig's is " +
                            std::to_string(rig.camera->WidthPx()) + "x" + std::to_string(rig.camera->HeightPx()));
+  if (progress.IsCancelRequested()) {
+    std::cerr << "colorscan-cli: interrupted before the scan started: laser off, nothing written\n";
+    return 130;
+  }
   PrepareOutputDirectory(a.out, a.force);
 
-  TerminalProgress progress(a.quiet);
-  CancelOnSignal cancel_on_signal(progress);
   ScanOptions options;
   options.frames = a.frames;
   options.project_dir = a.out;

@@ -1,7 +1,9 @@
 // colorscan-cli as a user meets it: exit codes (docs CLI.md), messages that name the problem,
 // and nothing overwritten on bad input.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -104,12 +106,29 @@ TEST_F(Cli, ScanWritesAFrameThatInfoDescribes) {
 }
 
 TEST_F(Cli, InterruptStopsCleanlyWith130AndKeepsTheProjectReadable) {
-  // SIGINT two seconds in, mid-way through a 20-frame scan.
-  const CliRun r = RunCli("scan --rig sim --frames 20 --stride 4 --quiet --out " + Path("p"), "timeout --preserve-status -s INT 2 ");
-  EXPECT_EQ(r.exit_code, 130) << r.err;
-  EXPECT_NE(r.err.find("laser off"), std::string::npos) << r.err;
+  // SIGINT once the first frame is on disk, mid-way through a 20-frame scan.
+  const std::string command = std::string("exec ") + COLORSCAN_CLI + " scan --rig sim --frames 20 --stride 4 --quiet --out " +
+                              Path("p") + " > " + Path("out.txt") + " 2> " + Path("err.txt");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait (at most 5 minutes, for a loaded machine) for the first frame, then interrupt.
+  for (int i = 0; i < 3000 && !fs::exists(Path("p/frames/frame_000.ply")); ++i) ::usleep(100000);
+  ASSERT_TRUE(fs::exists(Path("p/frames/frame_000.ply")));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string err = Read(Path("err.txt"));
+  EXPECT_NE(err.find("laser off"), std::string::npos) << err;
   const CliRun info = RunCli("info " + Path("p"));
   EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("frames: "), std::string::npos);
+  EXPECT_EQ(info.out.find("frames: 20"), std::string::npos) << "the scan was not interrupted: " << info.out;
   // Every frame the manifest names is complete on disk; no partial file is left behind.
   for (const auto& entry : fs::directory_iterator(Path("p/frames")))
     EXPECT_EQ(entry.path().extension(), ".ply") << entry.path();
