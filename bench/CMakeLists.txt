@@ -1,6 +1,7 @@
 # colorscan-bench: Google Benchmark micro-benchmarks, built with the shipped program's flags
 # (the project's default: baseline x86-64, no -march=native). Results: docs/BENCHMARKS.md.
 find_package(benchmark REQUIRED)
-add_executable(colorscan-bench bench_main.cc bench_image.cc bench_laser_line.cc bench_triangulate.cc)
+add_executable(colorscan-bench bench_main.cc bench_image.cc bench_laser_line.cc bench_triangulate.cc
+                               bench_frame.cc)
 target_link_libraries(colorscan-bench PRIVATE colorscan_hardware colorscan_core benchmark::benchmark)
 colorscan_warnings(colorscan-bench)

@@ -6,6 +6,7 @@ colorscan_library(colorscan_core
   calibration/calibration_file.cc
   camera/camera_model.cc
   evaluation/mesh_distance.cc
+  frame/frame_geometry.cc
   frame/organized_frame.cc
   image/bayer.cc
   io/atomic_file.cc
@@ -13,9 +14,13 @@ colorscan_library(colorscan_core
   io/mesh_file.cc
   io/ply.cc
   laserline/laser_line.cc
+  laserline/laser_line_reference.cc
+  laserline/line_rows.cc
+  laserline/site_scan.cc
   pipeline/frame_pipeline.cc
   render/point_render.cc
   texture/color_mapping.cc
+  triangulation/line_triangulator.cc
   triangulation/triangulate.cc)
 target_link_libraries(colorscan_core
   PUBLIC Eigen3::Eigen

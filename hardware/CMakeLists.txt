@@ -13,6 +13,7 @@ add_custom_command(
 colorscan_library(colorscan_hardware
   rig.cc
   sim/builtin_objects.cc
+  sim/line_truth.cc
   sim/ray_scene.cc
   sim/sim_devices.cc
   sim/sim_renderer.cc

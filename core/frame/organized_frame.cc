@@ -1,6 +1,7 @@
 #include "core/frame/organized_frame.h"
 
 #include "core/common/errors.h"
+#include "core/frame/frame_geometry.h"
 
 namespace colorscan::core {
 
@@ -28,7 +29,14 @@ std::size_t OrganizedFrame::ValidCount() const {
   return n;
 }
 
+void OrganizedFrame::set_geometry_options(const FrameGeometryOptions& options) {
+  if (const std::string problem = options.Validate(); !problem.empty())
+    throw InputError("frame geometry options: " + problem);
+  geometry_options_ = std::make_shared<const FrameGeometryOptions>(options);
+}
+
 PointCloud OrganizedFrame::ToPointCloud() const {
+  if (viewpoint_mm_) return FramePointCloud(*this, *viewpoint_mm_, geometry_options_ ? *geometry_options_ : FrameGeometryOptions{});
   PointCloud cloud;
   const std::size_t n = ValidCount();
   cloud.positions_mm.reserve(n);

@@ -2,6 +2,9 @@
 // The organized frame: the points of one scan position on a grid indexed by (laser step,
 // image row), so every point knows its neighbours without a search.
 
+#include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -9,6 +12,8 @@
 #include "core/geometry/point_cloud.h"
 
 namespace colorscan::core {
+
+struct FrameGeometryOptions;
 
 struct FramePoint {
   Eigen::Vector3f x_in_world_mm = Eigen::Vector3f::Zero();
@@ -30,11 +35,21 @@ class OrganizedFrame {
   const FramePoint& at(int step, int row) const;
   std::size_t ValidCount() const;
 
-  // The valid points with colors, quality and their (step, row) index.
+  // The valid points with colors, quality and their (step, row) index. When a viewpoint is
+  // set (FramePipeline sets the camera centre), also the frame geometry of
+  // core/frame/frame_geometry.h with the options set: isolated outliers left out, normals,
+  // curvature and faces.
   PointCloud ToPointCloud() const;
+
+  // The camera centre in the world frame, in mm: normals and faces face it.
+  void set_viewpoint_mm(const Eigen::Vector3f& viewpoint_mm) { viewpoint_mm_ = viewpoint_mm; }
+  const std::optional<Eigen::Vector3f>& viewpoint_mm() const { return viewpoint_mm_; }
+  void set_geometry_options(const FrameGeometryOptions& options);
 
  private:
   int first_step_, step_count_, rows_;
+  std::optional<Eigen::Vector3f> viewpoint_mm_;
+  std::shared_ptr<const FrameGeometryOptions> geometry_options_;
   std::vector<FramePoint> cells_;  // step-major
 };
 

@@ -2,64 +2,90 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "core/common/errors.h"
+#include "core/laserline/line_rows.h"
+#include "core/laserline/site_scan.h"
 
 namespace colorscan::core {
 namespace {
 
-// The laser channel of one picture row: the samples a red laser is seen in, with their
-// columns. For Bayer RG8 the red sites are at even rows and even columns; an odd row takes the
-// mean of the red rows above and below (the line is nearly straight over two rows).
-class LaserRowReader {
- public:
-  LaserRowReader(const Image8& picture, PixelFormat format) : picture_(picture), bayer_(format == PixelFormat::kBayerRG8) {
-    if (format == PixelFormat::kRgb8 && picture.channels != 3) throw InputError("an RGB8 picture must have 3 channels");
-    if (format != PixelFormat::kRgb8 && picture.channels != 1) throw InputError("a mono or Bayer picture must have 1 channel");
-    if (bayer_ && (picture.width % 2 || picture.height % 2)) throw InputError("a Bayer picture must have even width and height");
-    spacing_ = bayer_ ? 2 : 1;
-    values_.resize(picture.width / spacing_);
-  }
-
-  int spacing() const { return spacing_; }
-  std::size_t size() const { return values_.size(); }
-  // Column of sample i in picture pixels.
-  double ColumnOf(double i) const { return i * spacing_; }
-
-  const std::vector<float>& Read(int v) {
-    const int n = static_cast<int>(values_.size());
-    if (!bayer_) {
-      const std::uint8_t* row = picture_.row(v);
-      const int stride = picture_.channels;  // RGB8: red is channel 0
-      for (int i = 0; i < n; ++i) values_[i] = row[i * stride];
-    } else if (v % 2 == 0) {
-      const std::uint8_t* row = picture_.row(v);
-      for (int i = 0; i < n; ++i) values_[i] = row[2 * i];
-    } else {
-      const std::uint8_t* above = picture_.row(v - 1);
-      const std::uint8_t* below = picture_.row(v + 1 < picture_.height ? v + 1 : v - 1);
-      for (int i = 0; i < n; ++i) values_[i] = 0.5f * (float(above[2 * i]) + float(below[2 * i]));
-    }
-    return values_;
-  }
-
- private:
-  const Image8& picture_;
-  bool bayer_;
-  int spacing_ = 1;
-  std::vector<float> values_;
+// The sub-pixel position (in sites, relative to the peak site) and the width (in sites) of the
+// line, or nothing when the profile cannot be fitted.
+struct Fit {
+  double offset_sites = 0;
+  double sigma_sites = 0;
+  bool from_saturated = false;
 };
 
-// Looks for the strongest sample outside [lo, hi] that is a local maximum.
-float StrongestOutside(const std::vector<float>& values, int lo, int hi) {
-  float best = 0;
-  const int n = static_cast<int>(values.size());
-  for (int i = 1; i + 1 < n; ++i) {
-    if (i >= lo && i <= hi) continue;
-    if (values[i] >= values[i - 1] && values[i] >= values[i + 1]) best = std::max(best, values[i]);
+std::optional<Fit> CenterOfGravity(const std::uint8_t* row, int stride, int peak, int half, float background) {
+  double sum = 0, moment = 0;
+  for (int i = -half; i <= half; ++i) {
+    const double w = std::max(0.f, float(row[std::size_t(peak + i) * stride]) - background);
+    sum += w;
+    moment += w * i;
   }
-  return best;
+  if (sum <= 0) return std::nullopt;
+  const double center = moment / sum;
+  double second = 0;
+  for (int i = -half; i <= half; ++i) {
+    const double w = std::max(0.f, float(row[std::size_t(peak + i) * stride]) - background);
+    second += w * (i - center) * (i - center);
+  }
+  return Fit{center, std::sqrt(second / sum)};
+}
+
+// The log-parabola ("Gaussian") peak fit: ln of a Gaussian is a parabola, so the vertex of the
+// parabola through (−1, ln a), (0, ln b), (1, ln c) is the exact centre of a sampled Gaussian,
+// whatever its phase against the sites, and its curvature gives the width.
+std::optional<Fit> GaussianFit(const std::uint8_t* row, int stride, int peak, float background) {
+  const float a = float(row[std::size_t(peak - 1) * stride]) - background;
+  const float b = float(row[std::size_t(peak) * stride]) - background;
+  const float c = float(row[std::size_t(peak + 1) * stride]) - background;
+  if (a <= 0 || c <= 0 || b <= 0) return std::nullopt;
+  const double la = std::log(a), lb = std::log(b), lc = std::log(c);
+  const double curvature = la - 2 * lb + lc;  // -1 / sigma^2
+  if (!(curvature < 0)) return std::nullopt;
+  return Fit{0.5 * (la - lc) / curvature, std::sqrt(-1.0 / curvature)};
+}
+
+std::optional<LineSample> FindInRow(const std::uint8_t* row, const SiteLayout& layout, int begin, int end,
+                                    const LaserLineOptions& options, int half) {
+  const int stride = layout.stride_bytes;
+  const std::uint8_t peak_value = MaxSite(row, stride, begin, end);
+  const int peak = FirstSiteAtLeast(row, stride, begin, end, peak_value);
+  const int lo = peak - half, hi = peak + half;
+  if (lo - 1 < begin || hi + 1 >= end) return std::nullopt;
+  const float background = 0.5f * (float(row[std::size_t(lo - 1) * stride]) + float(row[std::size_t(hi + 1) * stride]));
+  const float height = float(peak_value) - background;
+  if (height < options.min_peak_dn) return std::nullopt;
+  const std::uint8_t second = std::max(MaxSite(row, stride, begin, lo - 1), MaxSite(row, stride, hi + 2, end));
+  if (float(second) - background > options.max_second_peak_ratio * height) return std::nullopt;
+  int saturated = 0;
+  for (int i = lo; i <= hi; ++i) saturated += row[std::size_t(i) * stride] >= options.saturation_dn;
+  if (saturated > options.max_saturated_samples) return std::nullopt;
+
+  std::optional<Fit> fit;
+  const bool top_clipped = std::max({row[std::size_t(peak - 1) * stride], row[std::size_t(peak) * stride],
+                                     row[std::size_t(peak + 1) * stride]}) >= options.saturation_dn;
+  if (options.method == LineMethod::kGaussianFit && !top_clipped) {
+    fit = GaussianFit(row, stride, peak, background);
+  } else {
+    fit = CenterOfGravity(row, stride, peak, half, background);
+  }
+  if (!fit) return std::nullopt;
+  const double width_px = fit->sigma_sites * layout.spacing_px;
+  if (width_px < options.min_width_px || width_px > options.max_width_px) return std::nullopt;
+
+  LineSample sample;
+  sample.u_px = static_cast<float>((peak + fit->offset_sites) * layout.spacing_px);
+  sample.peak_dn = height;
+  sample.width_px = static_cast<float>(width_px);
+  sample.quality = static_cast<float>(LineQuality(height, saturated > 0, options));
+  if (sample.quality < options.min_quality) return std::nullopt;
+  return sample;
 }
 
 }  // namespace
@@ -71,58 +97,44 @@ std::string LaserLineOptions::Validate() const {
   if (saturation_dn < 1 || saturation_dn > 255) return "saturation_dn must be from 1 to 255";
   if (max_saturated_samples < 0) return "max_saturated_samples must be 0 or more";
   if (!(min_width_px > 0 && min_width_px < max_width_px)) return "min_width_px must be above 0 and below max_width_px";
+  if (!(max_row_jump_px > 0)) return "max_row_jump_px must be above 0";
+  if (!(min_quality >= 0 && min_quality <= 1)) return "min_quality must be from 0 to 1";
+  if (method != LineMethod::kGaussianFit && method != LineMethod::kCenterOfGravity) return "method is unknown";
+  if (roi.u0_px < 0 || roi.v0_px < 0 || roi.width_px < 0 || roi.height_px < 0)
+    return "roi must have non-negative u0_px, v0_px, width_px and height_px";
   return {};
 }
 
 std::vector<LineSample> ExtractLaserLine(const Image8& picture, PixelFormat format, const LaserLineOptions& options) {
   if (const std::string problem = options.Validate(); !problem.empty())
     throw InputError("laser line options: " + problem);
-  LaserRowReader reader(picture, format);
-  const int half = std::max(1, options.window_half_width_px / reader.spacing());
-  const int n = static_cast<int>(reader.size());
-  std::vector<LineSample> samples;
-  samples.reserve(picture.height);
+  const SiteLayout layout = LayoutOf(picture, format);
+  const RowRange rows = RowsOf(picture, options.roi);
+  const SiteRange sites = SitesOf(picture, layout, options.roi);
+  const int half = std::max(1, options.window_half_width_px / layout.spacing_px);
 
-  for (int v = 0; v < picture.height; ++v) {
-    const std::vector<float>& values = reader.Read(v);
-    const int peak = static_cast<int>(std::max_element(values.begin(), values.end()) - values.begin());
-    const int lo = peak - half, hi = peak + half;
-    if (lo - 1 < 0 || hi + 1 >= n) continue;  // the window must fit, with a background sample each side
-    // Background: the mean of the two samples just outside the window.
-    const float background = 0.5f * (values[lo - 1] + values[hi + 1]);
-    const float height = values[peak] - background;
-    if (height < options.min_peak_dn) continue;
-    if (StrongestOutside(values, lo - 1, hi + 1) - background > options.max_second_peak_ratio * height) continue;
-
-    double sum = 0, moment = 0, second = 0;
-    int saturated = 0;
-    for (int i = lo; i <= hi; ++i) {
-      saturated += values[i] >= options.saturation_dn;
-      const double w = std::max(0.f, values[i] - background);
-      sum += w;
-      moment += w * i;
-    }
-    if (saturated > options.max_saturated_samples || sum <= 0) continue;
-    const double center = moment / sum;
-    for (int i = lo; i <= hi; ++i) {
-      const double w = std::max(0.f, values[i] - background);
-      second += w * (i - center) * (i - center);
-    }
-    const double width_px = std::sqrt(second / sum) * reader.spacing();
-    if (width_px < options.min_width_px || width_px > options.max_width_px) continue;
-
-    LineSample sample;
-    sample.row = v;
-    sample.u_px = static_cast<float>(reader.ColumnOf(center));
-    sample.peak_dn = height;
-    sample.width_px = static_cast<float>(width_px);
-    // Quality: how far the peak clears the acceptance threshold (saturating at 4x), lowered
-    // for saturated samples.
-    const double strength = std::clamp((height - options.min_peak_dn) / (3 * options.min_peak_dn), 0.0, 1.0);
-    sample.quality = static_cast<float>(strength * (saturated ? 0.5 : 1.0));
-    samples.push_back(sample);
+  std::vector<std::optional<LineSample>> found(picture.height);
+  for (int v = rows.begin; v < rows.end; ++v) {
+    if (layout.bayer && v % 2) continue;  // no red sites: from its neighbours below
+    found[v] = FindInRow(picture.row(v), layout, sites.begin, sites.end, options, half);
   }
-  return samples;
+  return CollectRows(found, rows, layout, options);
+}
+
+std::vector<LineSample> ExtractLaserLine(const Image8& picture, const Image8& laser_off, PixelFormat format,
+                                         const LaserLineOptions& options) {
+  return ExtractLaserLine(SubtractAmbient(picture, laser_off), format, options);
+}
+
+Image8 SubtractAmbient(const Image8& laser, const Image8& laser_off) {
+  if (laser.width != laser_off.width || laser.height != laser_off.height || laser.channels != laser_off.channels)
+    throw InputError("the laser-off picture (" + std::to_string(laser_off.width) + "x" +
+                     std::to_string(laser_off.height) + ") does not match the laser picture (" +
+                     std::to_string(laser.width) + "x" + std::to_string(laser.height) + ")");
+  Image8 out(laser.width, laser.height, laser.channels);
+  for (std::size_t i = 0; i < laser.pixels.size(); ++i)
+    out.pixels[i] = laser.pixels[i] > laser_off.pixels[i] ? std::uint8_t(laser.pixels[i] - laser_off.pixels[i]) : 0;
+  return out;
 }
 
 }  // namespace colorscan::core

@@ -1,9 +1,35 @@
 #pragma once
 // Sub-pixel laser line extraction: for every image row, where the laser line crosses it.
 // The line runs roughly along the image columns (the laser plane turns about an axis parallel
-// to the camera's vertical). This first method is the centre of gravity in a window around
-// the peak, on the red sites of a Bayer RG8 mosaic for a red laser (no demosaicing: the green
-// and blue sites see a red laser only faintly), or on every pixel of a Mono8 picture.
+// to the camera's vertical). Two methods share one set of rules (docs/BENCHMARKS.md has their
+// accuracy on the simulated rig):
+//   - kGaussianFit (the default, the one scans use): the log-parabola through the peak and its
+//     two neighbours, exact for a sampled Gaussian profile, so it has almost no "pixel
+//     locking" even when the line is only ~2 px wide;
+//   - kCenterOfGravity: the centre of gravity in a window around the peak.
+// A red laser is read on the red sites of a Bayer RG8 mosaic (no demosaicing: the green and
+// blue sites see a red laser only faintly), on every pixel of a Mono8 picture, or on the red
+// channel of an RGB8 picture.
+//
+// The rules, per row (the fast path and the plain reference implementation follow them both):
+//   1. sites: the red sites of the row inside the region of interest. A Bayer odd row has no
+//      red site: it takes the mean of the centres of the rows above and below when both were
+//      found and lie within max_row_jump_px of each other, else nothing (the last row, when
+//      odd, copies the row above);
+//   2. the peak is the first site with the highest value;
+//   3. the window is the peak +- window_half_width_px (in sites: the half-width divided by the
+//      site spacing, at least 1); it and one more site each side must lie inside the region;
+//   4. background = mean of the two sites just outside the window; height = peak - background
+//      must reach min_peak_dn;
+//   5. a second peak: when the strongest site outside the window and its two background sites
+//      rises above background by more than max_second_peak_ratio * height, the row is
+//      ambiguous (a reflection, a specular glint or two surfaces) and dropped, not guessed;
+//   6. more than max_saturated_samples saturated sites in the window: dropped. kGaussianFit
+//      with a saturated site among its three falls back to the centre of gravity (quality
+//      halved), since the clipped top is no longer Gaussian;
+//   7. the width (standard deviation) must lie in [min_width_px, max_width_px];
+//   8. quality (0..1) = signal strength (how far the height clears min_peak_dn, full at 4x)
+//      times 0.5 when saturated; samples below min_quality are dropped.
 
 #include <string>
 #include <vector>
@@ -12,8 +38,20 @@
 
 namespace colorscan::core {
 
+enum class LineMethod {
+  kGaussianFit,      // log-parabola through the peak and its neighbours (default)
+  kCenterOfGravity,  // centre of gravity in the window
+};
+
+// A rectangle of the picture, in pixels; a width or height of 0 reaches the picture's edge.
+struct RegionOfInterest {
+  int u0_px = 0, v0_px = 0;
+  int width_px = 0, height_px = 0;
+};
+
 struct LaserLineOptions {
-  // Half-width of the centre-of-gravity window around the peak, in picture pixels (>= 2).
+  LineMethod method = LineMethod::kGaussianFit;
+  // Half-width of the window around the peak, in picture pixels (2..50).
   int window_half_width_px = 5;
   // A row counts only when its peak rises this far above the local background, in DN (> 0).
   double min_peak_dn = 8.0;
@@ -26,6 +64,12 @@ struct LaserLineOptions {
   int max_saturated_samples = 2;
   // Line widths (standard deviation) outside this range are rejected, in picture pixels.
   double min_width_px = 0.3, max_width_px = 6.0;
+  // Bayer odd rows: the two neighbouring centres must agree this well, in pixels (> 0).
+  double max_row_jump_px = 2.0;
+  // Samples whose quality is below this are dropped (0..1).
+  double min_quality = 0.0;
+  // Only this part of the picture is searched.
+  RegionOfInterest roi;
 
   // Empty when valid; otherwise what is wrong, naming the field.
   std::string Validate() const;
@@ -39,8 +83,18 @@ struct LineSample {
   float quality = 0;     // 0..1, higher is better: signal strength and profile shape
 };
 
-// One sample per row where a line was found. Throws InputError for invalid options or a
-// picture whose format does not fit (Bayer pictures need even sizes).
+// One sample per row where a line was found, in increasing row order. Throws InputError for
+// invalid options or a picture whose format does not fit (Bayer pictures need even sizes, the
+// region of interest must lie inside the picture).
 std::vector<LineSample> ExtractLaserLine(const Image8& picture, PixelFormat format, const LaserLineOptions& options = {});
+
+// The same after ambient subtraction: `laser_off` is a picture of the same scene and exposure
+// with the laser off (same size and format); it is subtracted site by site (clamped at 0), so
+// ambient light and fixed patterns do not bias the centre.
+std::vector<LineSample> ExtractLaserLine(const Image8& picture, const Image8& laser_off, PixelFormat format,
+                                         const LaserLineOptions& options = {});
+
+// laser - laser_off per byte, clamped at 0. Throws InputError when the sizes differ.
+Image8 SubtractAmbient(const Image8& laser, const Image8& laser_off);
 
 }  // namespace colorscan::core

@@ -1,8 +1,9 @@
 #include "core/pipeline/frame_pipeline.h"
 
+#include <Eigen/Geometry>
+
 #include "core/common/errors.h"
 #include "core/image/bayer.h"
-#include "core/triangulation/triangulate.h"
 
 namespace colorscan::core {
 
@@ -10,9 +11,12 @@ FramePipeline::FramePipeline(const Calibration& calibration, int first_step, int
                              FramePipelineOptions options)
     : calibration_(calibration),
       options_(options),
-      frame_(first_step, step_count, calibration.camera.height_px) {
+      frame_(first_step, step_count, calibration.camera.height_px),
+      triangulator_(calibration) {
   if (const std::string problem = options_.line.Validate(); !problem.empty())
     throw InputError("laser line options: " + problem);
+  frame_.set_geometry_options(options_.geometry);
+  frame_.set_viewpoint_mm(calibration.camera_from_world.inverse().translation().cast<float>());
 }
 
 void FramePipeline::SetColorPicture(const Image8& picture, PixelFormat format) {
@@ -25,8 +29,16 @@ std::size_t FramePipeline::AddLaserPicture(int step, const Image8& picture, Pixe
     throw InputError("laser picture of " + std::to_string(picture.width) + "x" + std::to_string(picture.height) +
                      " px does not match the calibrated camera's " + std::to_string(calibration_.camera.width_px) +
                      "x" + std::to_string(calibration_.camera.height_px));
-  const std::vector<LineSample> samples = ExtractLaserLine(picture, format, options_.line);
-  const std::vector<TriangulatedSample> points = TriangulateLine(calibration_, step, samples);
+  return AddSamples(step, ExtractLaserLine(picture, format, options_.line));
+}
+
+std::size_t FramePipeline::AddLaserPicture(int step, const Image8& picture, const Image8& laser_off,
+                                           PixelFormat format) {
+  return AddLaserPicture(step, SubtractAmbient(picture, laser_off), format);
+}
+
+std::size_t FramePipeline::AddSamples(int step, const std::vector<LineSample>& samples) {
+  const std::vector<TriangulatedSample> points = triangulator_.Triangulate(step, samples);
   for (const TriangulatedSample& p : points) {
     const LineSample& s = samples[p.sample_index];
     FramePoint& cell = frame_.at(step, s.row);

@@ -1,20 +1,25 @@
 #pragma once
 // One frame's processing, picture by picture (docs ARCHITECTURE.md, "The data flow of one
 // frame"): the color picture first, then each laser picture is turned into points on the
-// organized grid as it arrives, so the cloud can grow live.
+// organized grid as it arrives, so the cloud can grow live. The frame's geometry (outliers,
+// normals, curvature, mesh) is made when the frame is turned into a cloud
+// (OrganizedFrame::ToPointCloud, with the options and the camera centre set here).
 
 #include <memory>
 
 #include "core/calibration/calibration.h"
+#include "core/frame/frame_geometry.h"
 #include "core/frame/organized_frame.h"
 #include "core/image/image.h"
 #include "core/laserline/laser_line.h"
 #include "core/texture/color_mapping.h"
+#include "core/triangulation/line_triangulator.h"
 
 namespace colorscan::core {
 
 struct FramePipelineOptions {
   LaserLineOptions line;
+  FrameGeometryOptions geometry;
 };
 
 class FramePipeline {
@@ -26,13 +31,18 @@ class FramePipeline {
   // One laser picture of `step`: extract, triangulate (Eq. (3)), color (Table 1). Returns the
   // number of points it added.
   std::size_t AddLaserPicture(int step, const Image8& picture, PixelFormat format);
+  // The same with ambient subtraction: `laser_off` is the same view with the laser off.
+  std::size_t AddLaserPicture(int step, const Image8& picture, const Image8& laser_off, PixelFormat format);
 
   const OrganizedFrame& frame() const { return frame_; }
 
  private:
+  std::size_t AddSamples(int step, const std::vector<LineSample>& samples);
+
   const Calibration& calibration_;
   FramePipelineOptions options_;
   OrganizedFrame frame_;
+  LineTriangulator triangulator_;
   std::unique_ptr<ColorPicture> color_;
 };
 

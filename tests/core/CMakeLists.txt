@@ -3,7 +3,10 @@ colorscan_test(test_core
     test_calibration_file.cc
     test_camera_model.cc
     test_color_mapping.cc
+    test_frame_geometry.cc
     test_laser_line.cc
+    test_laser_line_reference.cc
+    test_line_triangulator.cc
     test_mesh_distance.cc
     test_ply.cc
     test_triangulate.cc

@@ -26,13 +26,79 @@ Image8 LinePicture(int width, int height, CenterOfRow center_px, double sigma_px
 TEST(LaserLine, CentreOfGravityFindsSubPixelCentresOnMono) {
   const auto center = [](int v) { return 200.0 + 0.173 * v; };  // a slanted line
   const Image8 picture = LinePicture(512, 100, center, 1.2, 180, 6);
-  const auto samples = ExtractLaserLine(picture, PixelFormat::kMono8);
+  LaserLineOptions cog;
+  cog.method = LineMethod::kCenterOfGravity;
+  const auto samples = ExtractLaserLine(picture, PixelFormat::kMono8, cog);
   ASSERT_EQ(samples.size(), 100u);
   for (const LineSample& s : samples) {
     EXPECT_NEAR(s.u_px, center(s.row), 0.05) << "row " << s.row;
     EXPECT_NEAR(s.width_px, 1.2, 0.3);
     EXPECT_GT(s.quality, 0.9f);
   }
+}
+
+TEST(LaserLine, GaussianFitFindsSubPixelCentresOnMono) {
+  const auto center = [](int v) { return 200.0 + 0.173 * v; };
+  const Image8 picture = LinePicture(512, 100, center, 1.0, 180, 6);
+  const auto samples = ExtractLaserLine(picture, PixelFormat::kMono8);  // the default method
+  ASSERT_EQ(samples.size(), 100u);
+  for (const LineSample& s : samples) {
+    EXPECT_NEAR(s.u_px, center(s.row), 0.02) << "row " << s.row;
+    EXPECT_NEAR(s.width_px, 1.0, 0.15);
+  }
+}
+
+// The pixel-locking S-curve: the error as a function of the line's sub-pixel phase against
+// the red sites (period 2 px on a Bayer mosaic), for a narrow line (sigma 1 px), noise-free
+// but 8-bit. The Gaussian fit must keep it within 0.02 px peak to peak; the centre of
+// gravity, for comparison, shows it (this is why it is not the default).
+TEST(LaserLine, GaussianFitHasNoPixelLockingOnBayerRedSites) {
+  const int rows = 200;
+  const auto center = [](int v) { return 300.0 + 2.0 * v / rows; };  // two red-site periods
+  const Image8 picture = LinePicture(640, rows, center, 1.0, 200, 4);
+  double lo = 1e9, hi = -1e9, cog_lo = 1e9, cog_hi = -1e9;
+  const auto samples = ExtractLaserLine(picture, PixelFormat::kBayerRG8);
+  LaserLineOptions cog;
+  cog.method = LineMethod::kCenterOfGravity;
+  const auto cog_samples = ExtractLaserLine(picture, PixelFormat::kBayerRG8, cog);
+  ASSERT_EQ(samples.size(), std::size_t(rows));
+  ASSERT_EQ(cog_samples.size(), std::size_t(rows));
+  for (std::size_t i = 0; i < samples.size(); i += 2) {  // the even rows: measured, not interpolated
+    const double e = samples[i].u_px - center(samples[i].row), c = cog_samples[i].u_px - center(samples[i].row);
+    lo = std::min(lo, e), hi = std::max(hi, e);
+    cog_lo = std::min(cog_lo, c), cog_hi = std::max(cog_hi, c);
+  }
+  EXPECT_LT(hi - lo, 0.02);
+  EXPECT_GT(cog_hi - cog_lo, 0.03);
+}
+
+TEST(LaserLine, RegionOfInterestLimitsTheSearch) {
+  const Image8 picture = LinePicture(256, 40, [](int) { return 100.3; }, 1.0, 150, 5);
+  LaserLineOptions options;
+  options.roi = {50, 10, 100, 20};
+  const auto inside = ExtractLaserLine(picture, PixelFormat::kMono8, options);
+  ASSERT_EQ(inside.size(), 20u);
+  EXPECT_EQ(inside.front().row, 10);
+  EXPECT_EQ(inside.back().row, 29);
+  options.roi = {150, 0, 100, 0};  // the line lies left of the region
+  EXPECT_TRUE(ExtractLaserLine(picture, PixelFormat::kMono8, options).empty());
+  options.roi = {200, 0, 100, 0};  // leaves the picture
+  EXPECT_THROW(ExtractLaserLine(picture, PixelFormat::kMono8, options), InputError);
+}
+
+TEST(LaserLine, AmbientSubtractionRemovesAFixedBrightPattern) {
+  // A lamp's reflection brighter than the laser: without the laser-off picture every row is
+  // ambiguous or wrong; with it the line is found where it is.
+  Image8 ambient = LinePicture(256, 16, [](int) { return 40.0; }, 3.0, 230, 10);
+  Image8 picture = ambient;
+  const Image8 laser = LinePicture(256, 16, [](int) { return 150.6; }, 1.0, 120, 0);
+  for (std::size_t i = 0; i < picture.pixels.size(); ++i)
+    picture.pixels[i] = std::uint8_t(std::min(255, picture.pixels[i] + laser.pixels[i]));
+  for (const LineSample& s : ExtractLaserLine(picture, PixelFormat::kMono8)) EXPECT_GT(std::abs(s.u_px - 150.6), 1.0);
+  const auto samples = ExtractLaserLine(picture, ambient, PixelFormat::kMono8);
+  ASSERT_EQ(samples.size(), 16u);
+  for (const LineSample& s : samples) EXPECT_NEAR(s.u_px, 150.6, 0.05);
+  EXPECT_THROW(ExtractLaserLine(picture, Image8(128, 16, 1), PixelFormat::kMono8), InputError);
 }
 
 TEST(LaserLine, BayerUsesRedSitesAndGivesEveryRow) {

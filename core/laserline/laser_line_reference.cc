@@ -1,0 +1,86 @@
+#include "core/laserline/laser_line_reference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "core/common/errors.h"
+#include "core/laserline/line_rows.h"
+
+namespace colorscan::core {
+namespace {
+
+std::vector<double> SitesOfRow(const Image8& picture, int v, const SiteLayout& layout, const SiteRange& sites) {
+  std::vector<double> values;
+  for (int i = sites.begin; i < sites.end; ++i) values.push_back(picture.row(v)[std::size_t(i) * layout.stride_bytes]);
+  return values;
+}
+
+std::optional<LineSample> ReferenceRow(const std::vector<double>& x, int first_site, const SiteLayout& layout,
+                                       const LaserLineOptions& options, int half) {
+  const int n = int(x.size());
+  const int peak = int(std::max_element(x.begin(), x.end()) - x.begin());
+  if (peak - half - 1 < 0 || peak + half + 1 >= n) return std::nullopt;
+  const double background = 0.5 * (x[peak - half - 1] + x[peak + half + 1]);
+  const double height = x[peak] - background;
+  if (height < options.min_peak_dn) return std::nullopt;
+  double second = 0;
+  for (int i = 0; i < n; ++i)
+    if (std::abs(i - peak) > half + 1) second = std::max(second, x[i]);
+  if (second - background > options.max_second_peak_ratio * height) return std::nullopt;
+  int saturated = 0;
+  for (int i = peak - half; i <= peak + half; ++i) saturated += x[i] >= options.saturation_dn;
+  if (saturated > options.max_saturated_samples) return std::nullopt;
+
+  double offset = 0, sigma = 0;
+  const bool clipped = std::max({x[peak - 1], x[peak], x[peak + 1]}) >= options.saturation_dn;
+  if (options.method == LineMethod::kGaussianFit && !clipped) {
+    const double a = x[peak - 1] - background, b = x[peak] - background, c = x[peak + 1] - background;
+    if (a <= 0 || b <= 0 || c <= 0) return std::nullopt;
+    const double curvature = std::log(a) - 2 * std::log(b) + std::log(c);
+    if (!(curvature < 0)) return std::nullopt;
+    offset = 0.5 * (std::log(a) - std::log(c)) / curvature;
+    sigma = std::sqrt(-1 / curvature);
+  } else {
+    double sum = 0, moment = 0, second_moment = 0;
+    for (int i = -half; i <= half; ++i) {
+      const double w = std::max(0.0, x[peak + i] - background);
+      sum += w;
+      moment += w * i;
+    }
+    if (sum <= 0) return std::nullopt;
+    offset = moment / sum;
+    for (int i = -half; i <= half; ++i)
+      second_moment += std::max(0.0, x[peak + i] - background) * (i - offset) * (i - offset);
+    sigma = std::sqrt(second_moment / sum);
+  }
+  const double width_px = sigma * layout.spacing_px;
+  if (width_px < options.min_width_px || width_px > options.max_width_px) return std::nullopt;
+  LineSample s;
+  s.u_px = float((first_site + peak + offset) * layout.spacing_px);
+  s.peak_dn = float(height);
+  s.width_px = float(width_px);
+  s.quality = float(LineQuality(height, saturated > 0, options));
+  if (s.quality < options.min_quality) return std::nullopt;
+  return s;
+}
+
+}  // namespace
+
+std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, PixelFormat format,
+                                                  const LaserLineOptions& options) {
+  if (const std::string problem = options.Validate(); !problem.empty())
+    throw InputError("laser line options: " + problem);
+  const SiteLayout layout = LayoutOf(picture, format);
+  const RowRange rows = RowsOf(picture, options.roi);
+  const SiteRange sites = SitesOf(picture, layout, options.roi);
+  const int half = std::max(1, options.window_half_width_px / layout.spacing_px);
+  std::vector<std::optional<LineSample>> found(picture.height);
+  for (int v = rows.begin; v < rows.end; ++v)
+    if (!(layout.bayer && v % 2))
+      found[v] = ReferenceRow(SitesOfRow(picture, v, layout, sites), sites.begin, layout, options, half);
+  return CollectRows(found, rows, layout, options);
+}
+
+}  // namespace colorscan::core
