@@ -51,6 +51,16 @@ std::optional<Fit> GaussianFit(const std::uint8_t* row, int stride, int peak, fl
   return Fit{0.5 * (la - lc) / curvature, std::sqrt(-1.0 / curvature)};
 }
 
+// Rule 7's wide line: the centre of gravity over +-3 sigma, with the background just outside.
+std::optional<Fit> WideCenterOfGravity(const std::uint8_t* row, int stride, int peak, int begin, int end, int half,
+                                       double sigma_sites) {
+  const int wide = std::max(half, int(std::ceil(3 * sigma_sites)));
+  if (peak - wide - 1 < begin || peak + wide + 1 >= end) return std::nullopt;
+  const float background =
+      0.5f * (float(row[std::size_t(peak - wide - 1) * stride]) + float(row[std::size_t(peak + wide + 1) * stride]));
+  return CenterOfGravity(row, stride, peak, wide, background);
+}
+
 std::optional<LineSample> FindInRow(const std::uint8_t* row, const SiteLayout& layout, int begin, int end,
                                     const LaserLineOptions& options, int half) {
   const int stride = layout.stride_bytes;
@@ -72,10 +82,11 @@ std::optional<LineSample> FindInRow(const std::uint8_t* row, const SiteLayout& l
                                      row[std::size_t(peak + 1) * stride]}) >= options.saturation_dn;
   if (options.method == LineMethod::kGaussianFit && !top_clipped) {
     fit = GaussianFit(row, stride, peak, background);
+    if (fit && fit->sigma_sites > options.gaussian_max_width_sites) fit = WideCenterOfGravity(row, stride, peak, begin, end, half, fit->sigma_sites);
   } else {
     fit = CenterOfGravity(row, stride, peak, half, background);
   }
-  if (!fit) return std::nullopt;
+  if (!fit || fit->sigma_sites < options.min_width_sites) return std::nullopt;
   const double width_px = fit->sigma_sites * layout.spacing_px;
   if (width_px < options.min_width_px || width_px > options.max_width_px) return std::nullopt;
 
@@ -97,6 +108,8 @@ std::string LaserLineOptions::Validate() const {
   if (saturation_dn < 1 || saturation_dn > 255) return "saturation_dn must be from 1 to 255";
   if (max_saturated_samples < 0) return "max_saturated_samples must be 0 or more";
   if (!(min_width_px > 0 && min_width_px < max_width_px)) return "min_width_px must be above 0 and below max_width_px";
+  if (!(min_width_sites >= 0 && min_width_sites < gaussian_max_width_sites))
+    return "min_width_sites must be 0 or more and below gaussian_max_width_sites";
   if (!(max_row_jump_px > 0)) return "max_row_jump_px must be above 0";
   if (!(min_quality >= 0 && min_quality <= 1)) return "min_quality must be from 0 to 1";
   if (method != LineMethod::kGaussianFit && method != LineMethod::kCenterOfGravity) return "method is unknown";

@@ -27,7 +27,13 @@
 //   6. more than max_saturated_samples saturated sites in the window: dropped. kGaussianFit
 //      with a saturated site among its three falls back to the centre of gravity (quality
 //      halved), since the clipped top is no longer Gaussian;
-//   7. the width (standard deviation) must lie in [min_width_px, max_width_px];
+//   7. the width (standard deviation) must lie in [min_width_px, max_width_px], and be at least
+//      min_width_sites site spacings: a narrower line is undersampled (on a Bayer mosaic the
+//      red sites are 2 px apart, and a line of sigma 0.7 px leaves its neighbouring sites in
+//      the noise), so its centre is not known to sub-pixel precision and it is dropped;
+//      kGaussianFit: a line wider than gaussian_max_width_sites is rarely Gaussian on a real
+//      surface (grazing light, an albedo or shadow edge across it), so its centre is the
+//      centre of gravity over +-3 sigma (the window grows to fit; it must stay in the region);
 //   8. quality (0..1) = signal strength (how far the height clears min_peak_dn, full at 4x)
 //      times 0.5 when saturated; samples below min_quality are dropped.
 
@@ -64,6 +70,10 @@ struct LaserLineOptions {
   int max_saturated_samples = 2;
   // Line widths (standard deviation) outside this range are rejected, in picture pixels.
   double min_width_px = 0.3, max_width_px = 6.0;
+  // Rule 7: the narrowest line that is not undersampled, and the widest the Gaussian fit
+  // takes, in site spacings (2 px on Bayer, 1 px on mono).
+  double min_width_sites = 0.5;
+  double gaussian_max_width_sites = 0.75;
   // Bayer odd rows: the two neighbouring centres must agree this well, in pixels (> 0).
   double max_row_jump_px = 2.0;
   // Samples whose quality is below this are dropped (0..1).

@@ -42,19 +42,28 @@ std::optional<LineSample> ReferenceRow(const std::vector<double>& x, int first_s
     if (!(curvature < 0)) return std::nullopt;
     offset = 0.5 * (std::log(a) - std::log(c)) / curvature;
     sigma = std::sqrt(-1 / curvature);
-  } else {
+  }
+  if (options.method == LineMethod::kCenterOfGravity || clipped || sigma > options.gaussian_max_width_sites) {
+    int w_half = half;
+    double w_background = background;
+    if (options.method == LineMethod::kGaussianFit && !clipped) {  // rule 7's wide line
+      w_half = std::max(half, int(std::ceil(3 * sigma)));
+      if (peak - w_half - 1 < 0 || peak + w_half + 1 >= n) return std::nullopt;
+      w_background = 0.5 * (x[peak - w_half - 1] + x[peak + w_half + 1]);
+    }
     double sum = 0, moment = 0, second_moment = 0;
-    for (int i = -half; i <= half; ++i) {
-      const double w = std::max(0.0, x[peak + i] - background);
+    for (int i = -w_half; i <= w_half; ++i) {
+      const double w = std::max(0.0, x[peak + i] - w_background);
       sum += w;
       moment += w * i;
     }
     if (sum <= 0) return std::nullopt;
     offset = moment / sum;
-    for (int i = -half; i <= half; ++i)
-      second_moment += std::max(0.0, x[peak + i] - background) * (i - offset) * (i - offset);
+    for (int i = -w_half; i <= w_half; ++i)
+      second_moment += std::max(0.0, x[peak + i] - w_background) * (i - offset) * (i - offset);
     sigma = std::sqrt(second_moment / sum);
   }
+  if (sigma < options.min_width_sites) return std::nullopt;
   const double width_px = sigma * layout.spacing_px;
   if (width_px < options.min_width_px || width_px > options.max_width_px) return std::nullopt;
   LineSample s;

@@ -63,7 +63,7 @@ TEST(LineAccuracy, DefaultMethodMeetsTheFloorOnTheIdealRig) {
   const LineErrors e = MeasureOnIdealRig({});
   std::printf("default (Gaussian fit): %zu rows, RMS %.4f px, S-curve %.4f px p-p\n", e.rows, e.rms_px,
               e.phase_bias_peak_to_peak_px);
-  EXPECT_GT(e.rows, 2000u);
+  EXPECT_GT(e.rows, 1400u);
   EXPECT_LE(e.rms_px, 0.05);
   EXPECT_LE(e.phase_bias_peak_to_peak_px, 0.02);
 }
@@ -76,7 +76,7 @@ TEST(LineAccuracy, CenterOfGravityStaysWithinItsLooserBound) {
   const LineErrors e = MeasureOnIdealRig(options);
   std::printf("centre of gravity: %zu rows, RMS %.4f px, S-curve %.4f px p-p\n", e.rows, e.rms_px,
               e.phase_bias_peak_to_peak_px);
-  EXPECT_GT(e.rows, 2000u);
+  EXPECT_GT(e.rows, 1400u);
   EXPECT_LE(e.rms_px, 0.1);
 }
 
