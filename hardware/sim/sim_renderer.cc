@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "core/camera/camera_model.h"
+#include "hardware/sim/speckle.h"
 
 namespace colorscan::hw::sim {
 namespace {
@@ -97,6 +98,13 @@ void SimRenderer::PrepareView(const RayScene& scene) {
     }
   }
   BucketPixelsBySteps();
+  speckle_.clear();
+  if (rig_.speckle) {
+    std::vector<char> lit(view_.size());
+    for (std::size_t i = 0; i < view_.size(); ++i) lit[i] = view_[i].hit && view_[i].laser_gain > 0;
+    speckle_ = SpecklePattern(rig_, lit, 0x5EC1E000ull + views_prepared_);
+  }
+  ++views_prepared_;
 }
 
 void SimRenderer::BucketPixelsBySteps() {
@@ -159,7 +167,8 @@ std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
     const int u = i % width_, v = i / width_;
     const int channel = Channel(u, v);
     const float site_response = channel >= 0 ? response[channel] : response[0];
-    signal[i] += float(peak * profile * p.laser_gain * p.albedo[0] * site_response);
+    const float speckle = speckle_.empty() ? 1.f : speckle_[i];
+    signal[i] += float(peak * profile * p.laser_gain * p.albedo[0] * site_response) * speckle;
   }
   return signal;
 }

@@ -64,6 +64,8 @@ class SimRenderer {
   std::vector<PixelView> view_;
   std::vector<std::vector<std::int32_t>> pixels_of_step_;  // pixels each sweep step can light
   std::vector<float> noise_table_;                          // standard normal samples
+  std::vector<float> speckle_;       // per pixel, mean 1 (speckle.h); empty when off
+  std::uint64_t views_prepared_ = 0;  // a new pose draws a new speckle pattern
 };
 
 }  // namespace colorscan::hw::sim

@@ -94,8 +94,7 @@ void ParseLaser(const JsonFields& f, const Json& s, SimLaserConfig& l) {
   CheckKnownKeys(f, s, "laser", {"backend", "wavelength_nm", "offset_right_mm", "line_sigma_mm", "peak_dn",
                                  "sensor_response_rgb"});
   CheckBackend(f, s, "laser");
-  double wavelength_nm = 650;
-  ReadNumber(f, s, "laser", "wavelength_nm", wavelength_nm, 380, 1100);
+  ReadNumber(f, s, "laser", "wavelength_nm", l.wavelength_nm, 380, 1100);
   ReadNumber(f, s, "laser", "offset_right_mm", l.offset_right_mm, -2000, 2000);
   if (std::abs(l.offset_right_mm) < 10) f.Fail("laser.offset_right_mm", "at least 10 mm away from the camera");
   ReadNumber(f, s, "laser", "line_sigma_mm", l.line_sigma_mm, 0.01, 10);

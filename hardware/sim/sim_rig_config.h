@@ -29,6 +29,7 @@ struct SimCameraConfig {
 };
 
 struct SimLaserConfig {
+  double wavelength_nm = 650;     // of the laser (the speckle's scale follows it)
   double offset_right_mm = 200;   // laser beside the camera, along the camera's x axis
   double line_sigma_mm = 0.15;    // Gaussian profile across the light plane
   double peak_dn = 210;           // a white surface facing the laser, at the line centre

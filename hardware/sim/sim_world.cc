@@ -13,6 +13,7 @@
 #include "hardware/sim/builtin_objects.h"
 #include "hardware/sim/ray_scene.h"
 #include "hardware/sim/sim_renderer.h"
+#include "hardware/sim/speckle.h"
 
 namespace colorscan::hw::sim {
 namespace {
@@ -115,6 +116,7 @@ void SimWorld::WriteGroundTruth(const std::string& directory, int frame_count) c
   core::WriteCalibration(directory + "/calibration.json", truth_);
   core::WritePlyMesh(directory + "/object.ply", object_);
   if (support_) core::WritePlyMesh(directory + "/support.ply", *support_);
+  WriteSpeckleTruth(directory + "/speckle.json", rig_, truth_);
   nlohmann::json frames = nlohmann::json::array();
   const Eigen::Isometry3d world_from_object_0 = WorldFromObject(0);
   for (int i = 0; i < frame_count; ++i) {
