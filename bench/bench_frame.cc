@@ -62,9 +62,7 @@ void BM_WholeFrame(benchmark::State& state) {
   state.counters["pictures"] = double(sweep.laser.size());
   state.counters["points"] = double(points);
   state.counters["faces"] = double(faces);
-  state.counters["ms_per_picture"] = benchmark::Counter(
-      double(state.iterations()) * double(sweep.laser.size()) * 1e-3,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(sweep.laser.size()));  // pictures/s
 }
 BENCHMARK(BM_WholeFrame)->Unit(benchmark::kMillisecond)->Iterations(3);
 

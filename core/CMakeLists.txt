@@ -13,6 +13,7 @@ colorscan_library(colorscan_core
   io/json_fields.cc
   io/mesh_file.cc
   io/ply.cc
+  laserline/laser_exposure.cc
   laserline/laser_line.cc
   laserline/laser_line_reference.cc
   laserline/line_rows.cc

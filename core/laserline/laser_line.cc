@@ -82,7 +82,8 @@ std::optional<LineSample> FindInRow(const std::uint8_t* row, const SiteLayout& l
                                      row[std::size_t(peak + 1) * stride]}) >= options.saturation_dn;
   if (options.method == LineMethod::kGaussianFit && !top_clipped) {
     fit = GaussianFit(row, stride, peak, background);
-    if (fit && fit->sigma_sites > options.gaussian_max_width_sites) fit = WideCenterOfGravity(row, stride, peak, begin, end, half, fit->sigma_sites);
+    if (fit && fit->sigma_sites > options.gaussian_max_width_sites)
+      fit = WideCenterOfGravity(row, stride, peak, begin, end, half, fit->sigma_sites);
   } else {
     fit = CenterOfGravity(row, stride, peak, half, background);
   }

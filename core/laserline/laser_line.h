@@ -72,7 +72,7 @@ struct LaserLineOptions {
   double min_width_px = 0.3, max_width_px = 6.0;
   // Rule 7: the narrowest line that is not undersampled, and the widest the Gaussian fit
   // takes, in site spacings (2 px on Bayer, 1 px on mono).
-  double min_width_sites = 0.5;
+  double min_width_sites = 0.45;
   double gaussian_max_width_sites = 0.75;
   // Bayer odd rows: the two neighbouring centres must agree this well, in pixels (> 0).
   double max_row_jump_px = 2.0;

@@ -26,7 +26,7 @@ struct SiteRange {
 
 // Throws InputError when the picture does not fit the format.
 SiteLayout LayoutOf(const Image8& picture, PixelFormat format);
-// Throw InputError when the region of interest leaves the picture.
+// These two throw InputError when the region of interest leaves the picture.
 RowRange RowsOf(const Image8& picture, const RegionOfInterest& roi);
 SiteRange SitesOf(const Image8& picture, const SiteLayout& layout, const RegionOfInterest& roi);
 

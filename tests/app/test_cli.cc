@@ -103,6 +103,20 @@ TEST_F(Cli, ScanWritesAFrameThatInfoDescribes) {
   EXPECT_EQ(RunCli("info " + Path("p/calibration.json")).exit_code, 0);
 }
 
+// Issue 4: a scanned frame's PLY carries the frame geometry: normals facing the camera,
+// curvature, faces, its organized index (CLI.md, "Files").
+TEST_F(Cli, ScannedFramesCarryNormalsCurvatureAndFaces) {
+  const CliRun scan = RunCli("scan --rig sim --frames 1 --stride 8 --quiet --out " + Path("p"));
+  ASSERT_EQ(scan.exit_code, 0) << scan.err;
+  const colorscan::core::PointCloud frame = colorscan::core::ReadPly(Path("p/frames/frame_000.ply"));
+  ASSERT_TRUE(frame.has_normals());
+  ASSERT_TRUE(frame.has_curvature());
+  ASSERT_TRUE(frame.has_organized_index());
+  EXPECT_GT(frame.faces.size(), frame.size());  // about two triangles per point of the grid
+  for (const auto& n : frame.normals) EXPECT_NEAR(n.norm(), 1.f, 1e-4f);
+  for (float c : frame.curvature) EXPECT_TRUE(c >= 0 && c <= 1.f / 3 + 1e-5f);
+}
+
 TEST_F(Cli, InterruptStopsCleanlyWith130AndKeepsTheProjectReadable) {
   // SIGINT two seconds in, mid-way through a 20-frame scan.
   const CliRun r = RunCli("scan --rig sim --frames 20 --stride 4 --quiet --out " + Path("p"), "timeout --preserve-status -s INT 2 ");
