@@ -23,13 +23,31 @@ void FramePipeline::SetColorPicture(const Image8& picture, PixelFormat format) {
   color_ = std::make_unique<ColorPicture>(ToRgb(picture, format), calibration_.color);
 }
 
-std::size_t FramePipeline::AddLaserPicture(int step, const Image8& picture, PixelFormat format) {
-  if (!frame_.Contains(step, 0)) return 0;
+void FramePipeline::CheckPicture(const Image8& picture) const {
   if (picture.height != frame_.rows() || picture.width != calibration_.camera.width_px)
     throw InputError("laser picture of " + std::to_string(picture.width) + "x" + std::to_string(picture.height) +
                      " px does not match the calibrated camera's " + std::to_string(calibration_.camera.width_px) +
                      "x" + std::to_string(calibration_.camera.height_px));
+}
+
+std::size_t FramePipeline::AddLaserPicture(int step, const Image8& picture, PixelFormat format) {
+  if (!frame_.Contains(step, 0)) return 0;
+  CheckPicture(picture);
   return AddSamples(step, ExtractLaserLine(picture, format, options_.line));
+}
+
+std::size_t FramePipeline::AddLaserPictures(int step, const std::vector<Image8>& pictures,
+                                            const std::vector<double>& exposures_us, PixelFormat format) {
+  if (pictures.size() != exposures_us.size())
+    throw InputError("laser pictures of step " + std::to_string(step) + ": " + std::to_string(pictures.size()) +
+                     " pictures but " + std::to_string(exposures_us.size()) + " exposures");
+  if (!frame_.Contains(step, 0)) return 0;
+  std::vector<std::vector<LineSample>> lines;
+  for (const Image8& picture : pictures) {
+    CheckPicture(picture);
+    lines.push_back(ExtractLaserLine(picture, format, options_.line));
+  }
+  return AddSamples(step, MergeExposures(lines, exposures_us));
 }
 
 std::size_t FramePipeline::AddLaserPicture(int step, const Image8& picture, const Image8& laser_off,

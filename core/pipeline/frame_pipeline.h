@@ -11,6 +11,7 @@
 #include "core/frame/frame_geometry.h"
 #include "core/frame/organized_frame.h"
 #include "core/image/image.h"
+#include "core/laserline/laser_exposure.h"
 #include "core/laserline/laser_line.h"
 #include "core/texture/color_mapping.h"
 #include "core/triangulation/line_triangulator.h"
@@ -34,9 +35,15 @@ class FramePipeline {
   // The same with ambient subtraction: `laser_off` is the same view with the laser off.
   std::size_t AddLaserPicture(int step, const Image8& picture, const Image8& laser_off, PixelFormat format);
 
+  // Several exposures of one step (dark and shiny surfaces), merged row by row
+  // (core/laserline/laser_exposure.h). Throws InputError when the counts differ.
+  std::size_t AddLaserPictures(int step, const std::vector<Image8>& pictures, const std::vector<double>& exposures_us,
+                               PixelFormat format);
+
   const OrganizedFrame& frame() const { return frame_; }
 
  private:
+  void CheckPicture(const Image8& picture) const;
   std::size_t AddSamples(int step, const std::vector<LineSample>& samples);
 
   const Calibration& calibration_;
