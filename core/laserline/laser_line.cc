@@ -114,14 +114,32 @@ std::string LaserLineOptions::Validate() const {
   if (!(max_row_jump_px > 0)) return "max_row_jump_px must be above 0";
   if (!(min_quality >= 0 && min_quality <= 1)) return "min_quality must be from 0 to 1";
   if (method != LineMethod::kGaussianFit && method != LineMethod::kCenterOfGravity) return "method is unknown";
+  if (orientation != LineOrientation::kVertical && orientation != LineOrientation::kHorizontal)
+    return "orientation is unknown";
   if (roi.u0_px < 0 || roi.v0_px < 0 || roi.width_px < 0 || roi.height_px < 0)
     return "roi must have non-negative u0_px, v0_px, width_px and height_px";
   return {};
 }
 
+// A horizontal line's picture turned into a vertical line's: rows and columns swapped.
+static Image8 Transposed(const Image8& picture) {
+  Image8 out(picture.height, picture.width, picture.channels);
+  const int c = picture.channels;
+  for (int v = 0; v < picture.height; ++v)
+    for (int u = 0; u < picture.width; ++u)
+      for (int k = 0; k < c; ++k) out.row(u)[v * c + k] = picture.row(v)[u * c + k];
+  return out;
+}
+
 std::vector<LineSample> ExtractLaserLine(const Image8& picture, PixelFormat format, const LaserLineOptions& options) {
   if (const std::string problem = options.Validate(); !problem.empty())
     throw InputError("laser line options: " + problem);
+  if (options.orientation == LineOrientation::kHorizontal) {
+    LaserLineOptions turned = options;
+    turned.orientation = LineOrientation::kVertical;
+    turned.roi = {options.roi.v0_px, options.roi.u0_px, options.roi.height_px, options.roi.width_px};
+    return ExtractLaserLine(Transposed(picture), format, turned);
+  }
   const SiteLayout layout = LayoutOf(picture, format);
   const RowRange rows = RowsOf(picture, options.roi);
   const SiteRange sites = SitesOf(picture, layout, options.roi);

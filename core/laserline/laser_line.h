@@ -49,6 +49,12 @@ enum class LineMethod {
   kCenterOfGravity,  // centre of gravity in the window
 };
 
+// How the laser line runs in the picture (per rig: it depends on how the laser turns).
+enum class LineOrientation {
+  kVertical,    // along the columns: every row is searched (the default rig)
+  kHorizontal,  // along the rows: every column is searched
+};
+
 // A rectangle of the picture, in pixels; a width or height of 0 reaches the picture's edge.
 struct RegionOfInterest {
   int u0_px = 0, v0_px = 0;
@@ -57,6 +63,10 @@ struct RegionOfInterest {
 
 struct LaserLineOptions {
   LineMethod method = LineMethod::kGaussianFit;
+  // kHorizontal: the picture is searched column by column (as if transposed; a Bayer RG8
+  // mosaic keeps its red sites at even rows and columns), and each sample's `row` is then the
+  // picture column and `u_px` the sub-pixel row.
+  LineOrientation orientation = LineOrientation::kVertical;
   // Half-width of the window around the peak, in picture pixels (2..50).
   int window_half_width_px = 5;
   // A row counts only when its peak rises this far above the local background, in DN (> 0).
@@ -86,8 +96,8 @@ struct LaserLineOptions {
 };
 
 struct LineSample {
-  int row = 0;
-  float u_px = 0;        // sub-pixel column of the line centre (pixel centres at integers)
+  int row = 0;           // the row searched (the column, for a horizontal line)
+  float u_px = 0;        // sub-pixel column of the line centre (pixel centres at integers; the row, for a horizontal line)
   float peak_dn = 0;     // peak above background
   float width_px = 0;    // standard deviation of the profile
   float quality = 0;     // 0..1, higher is better: signal strength and profile shape
@@ -103,6 +113,12 @@ std::vector<LineSample> ExtractLaserLine(const Image8& picture, PixelFormat form
 // ambient light and fixed patterns do not bias the centre.
 std::vector<LineSample> ExtractLaserLine(const Image8& picture, const Image8& laser_off, PixelFormat format,
                                          const LaserLineOptions& options = {});
+
+// The pixel (column, row) a sample stands for, in picture pixels.
+inline void SamplePixel(const LineSample& s, LineOrientation orientation, double* u_px, double* v_px) {
+  if (orientation == LineOrientation::kVertical) *u_px = s.u_px, *v_px = s.row;
+  else *u_px = s.row, *v_px = s.u_px;
+}
 
 // laser - laser_off per byte, clamped at 0. Throws InputError when the sizes differ.
 Image8 SubtractAmbient(const Image8& laser, const Image8& laser_off);

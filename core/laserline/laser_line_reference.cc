@@ -81,6 +81,16 @@ std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, PixelFo
                                                   const LaserLineOptions& options) {
   if (const std::string problem = options.Validate(); !problem.empty())
     throw InputError("laser line options: " + problem);
+  if (options.orientation == LineOrientation::kHorizontal) {  // search the columns as rows
+    Image8 turned(picture.height, picture.width, picture.channels);
+    for (int v = 0; v < picture.height; ++v)
+      for (int u = 0; u < picture.width; ++u)
+        for (int c = 0; c < picture.channels; ++c) turned.row(u)[v * picture.channels + c] = picture.at(u, v, c);
+    LaserLineOptions vertical = options;
+    vertical.orientation = LineOrientation::kVertical;
+    vertical.roi = {options.roi.v0_px, options.roi.u0_px, options.roi.height_px, options.roi.width_px};
+    return ExtractLaserLineReference(turned, format, vertical);
+  }
   const SiteLayout layout = LayoutOf(picture, format);
   const RowRange rows = RowsOf(picture, options.roi);
   const SiteRange sites = SitesOf(picture, layout, options.roi);

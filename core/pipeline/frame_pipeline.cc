@@ -11,8 +11,10 @@ FramePipeline::FramePipeline(const Calibration& calibration, int first_step, int
                              FramePipelineOptions options)
     : calibration_(calibration),
       options_(options),
-      frame_(first_step, step_count, calibration.camera.height_px),
-      triangulator_(calibration) {
+      frame_(first_step, step_count,
+             options.line.orientation == LineOrientation::kVertical ? calibration.camera.height_px
+                                                                     : calibration.camera.width_px),
+      triangulator_(calibration, {4, options.line.orientation}) {
   if (const std::string problem = options_.line.Validate(); !problem.empty())
     throw InputError("laser line options: " + problem);
   frame_.set_geometry_options(options_.geometry);
@@ -24,7 +26,7 @@ void FramePipeline::SetColorPicture(const Image8& picture, PixelFormat format) {
 }
 
 void FramePipeline::CheckPicture(const Image8& picture) const {
-  if (picture.height != frame_.rows() || picture.width != calibration_.camera.width_px)
+  if (picture.height != calibration_.camera.height_px || picture.width != calibration_.camera.width_px)
     throw InputError("laser picture of " + std::to_string(picture.width) + "x" + std::to_string(picture.height) +
                      " px does not match the calibrated camera's " + std::to_string(calibration_.camera.width_px) +
                      "x" + std::to_string(calibration_.camera.height_px));
@@ -63,7 +65,9 @@ std::size_t FramePipeline::AddSamples(int step, const std::vector<LineSample>& s
     cell.x_in_world_mm = p.x_in_world_mm;
     cell.quality = s.quality;
     cell.u_px = s.u_px;
-    cell.color = color_ ? color_->At(s.u_px, s.row) : Rgb8{255, 255, 255};
+    double u = 0, v = 0;
+    SamplePixel(s, options_.line.orientation, &u, &v);
+    cell.color = color_ ? color_->At(u, v) : Rgb8{255, 255, 255};
     cell.valid = true;
   }
   return points.size();

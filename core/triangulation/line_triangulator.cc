@@ -10,19 +10,24 @@
 namespace colorscan::core {
 
 LineTriangulator::LineTriangulator(const Calibration& calibration, LineTriangulatorOptions options)
-    : calibration_(calibration), spacing_px_(options.node_spacing_px) {
+    : calibration_(calibration),
+      spacing_px_(options.node_spacing_px),
+      horizontal_(options.orientation == LineOrientation::kHorizontal) {
   const CameraIntrinsics& camera = calibration.camera;
   if (camera.width_px <= 0 || camera.height_px <= 0) throw InputError("triangulation needs a calibrated camera size");
   if (spacing_px_ < 1 || spacing_px_ > 64) throw InputError("node_spacing_px must be from 1 to 64");
-  // Nodes from column 0 to one node past the last column, so any u in [0, width) has two.
-  nodes_per_row_ = (camera.width_px - 1) / spacing_px_ + 2;
-  rows_ = camera.height_px;
-  nodes_.resize(std::size_t(rows_) * nodes_per_row_ * 2);
+  // Nodes from 0 to one node past the line's last pixel, so any position in it has two.
+  const int along = horizontal_ ? camera.height_px : camera.width_px;
+  nodes_per_line_ = (along - 1) / spacing_px_ + 2;
+  lines_ = horizontal_ ? camera.width_px : camera.height_px;
+  nodes_.resize(std::size_t(lines_) * nodes_per_line_ * 2);
 #pragma omp parallel for schedule(static)
-  for (int v = 0; v < rows_; ++v)
-    for (int i = 0; i < nodes_per_row_; ++i) {
-      const Eigen::Vector3d ray = PixelRay(camera, {double(i * spacing_px_), double(v)});
-      float* node = &nodes_[(std::size_t(v) * nodes_per_row_ + i) * 2];
+  for (int line = 0; line < lines_; ++line)
+    for (int i = 0; i < nodes_per_line_; ++i) {
+      const double position = double(i * spacing_px_);
+      const Eigen::Vector2d pixel = horizontal_ ? Eigen::Vector2d(line, position) : Eigen::Vector2d(position, line);
+      const Eigen::Vector3d ray = PixelRay(camera, pixel);
+      float* node = &nodes_[(std::size_t(line) * nodes_per_line_ + i) * 2];
       node[0] = float(ray.x());
       node[1] = float(ray.y());
     }
@@ -48,14 +53,14 @@ std::vector<TriangulatedSample> LineTriangulator::TriangulateOnPlane(const Eigen
   const double plane_at_center = n_world.dot(camera_center_in_world_) + plane[3];
   const double n_norm = n_world.norm();
   const Eigen::Matrix3d& r = world_from_camera_rotation_;
-  const double last_u = double(nodes_per_row_ - 1) * spacing_px_;
+  const double last_u = double(nodes_per_line_ - 1) * spacing_px_;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const LineSample& s = samples[i];
-    if (s.row < 0 || s.row >= rows_ || !(s.u_px >= 0) || s.u_px >= last_u) continue;
+    if (s.row < 0 || s.row >= lines_ || !(s.u_px >= 0) || s.u_px >= last_u) continue;
     const double j = s.u_px / spacing_px_;
     const int j0 = int(j);
     const double f = j - j0;
-    const float* a = &nodes_[(std::size_t(s.row) * nodes_per_row_ + j0) * 2];
+    const float* a = &nodes_[(std::size_t(s.row) * nodes_per_line_ + j0) * 2];
     const double x = a[0] + f * (a[2] - a[0]), y = a[1] + f * (a[3] - a[1]);
     const double n_dot_r = n_camera.x() * x + n_camera.y() * y + n_camera.z();
     // As in the reference: a ray within about half a degree of the plane gives no point.

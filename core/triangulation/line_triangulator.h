@@ -22,7 +22,10 @@
 namespace colorscan::core {
 
 struct LineTriangulatorOptions {
-  int node_spacing_px = 4;  // columns between undistorted nodes (1..64)
+  int node_spacing_px = 4;  // pixels between undistorted nodes along a searched row (1..64)
+  // The samples' orientation (laser_line.h): for horizontal lines the searched lines are the
+  // picture's columns, and the nodes run along them.
+  LineOrientation orientation = LineOrientation::kVertical;
 };
 
 class LineTriangulator {
@@ -40,9 +43,10 @@ class LineTriangulator {
  private:
   const Calibration& calibration_;
   int spacing_px_;
-  int nodes_per_row_;
-  int rows_;
-  std::vector<float> nodes_;  // per row, per node: ideal normalized (x, y)
+  int nodes_per_line_;
+  int lines_;                 // searched lines: rows, or columns for horizontal lines
+  bool horizontal_;
+  std::vector<float> nodes_;  // per searched line, per node: ideal normalized (x, y)
   Eigen::Matrix3d world_from_camera_rotation_;
   Eigen::Vector3d camera_center_in_world_;
 };

@@ -34,7 +34,7 @@ std::optional<Eigen::Vector3d> TriangulatePixel(const Calibration& calibration, 
 }
 
 std::vector<TriangulatedSample> TriangulateLine(const Calibration& calibration, int step,
-                                                const std::vector<LineSample>& samples) {
+                                                const std::vector<LineSample>& samples, LineOrientation orientation) {
   std::vector<TriangulatedSample> points;
   const std::optional<Eigen::Vector4d> plane = calibration.laser.PlaneAtStep(step);
   if (!plane) return points;
@@ -43,7 +43,8 @@ std::vector<TriangulatedSample> TriangulateLine(const Calibration& calibration, 
   const Eigen::Vector3d center = world_from_camera.translation(), axis = world_from_camera.linear().col(2);
   points.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Eigen::Vector2d pixel(samples[i].u_px, samples[i].row);
+    Eigen::Vector2d pixel;
+    SamplePixel(samples[i], orientation, &pixel.x(), &pixel.y());
     const auto x = SolveEq3(m, UndistortPixel(calibration.camera, pixel), *plane, center, axis);
     if (x) points.push_back({x->cast<float>(), static_cast<int>(i)});
   }

@@ -29,6 +29,7 @@ struct TriangulatedSample {
 // All samples of one laser picture, on the plane of `step`. Samples without a valid
 // intersection are left out; an unknown step gives nothing.
 std::vector<TriangulatedSample> TriangulateLine(const Calibration& calibration, int step,
-                                                const std::vector<LineSample>& samples);
+                                                const std::vector<LineSample>& samples,
+                                                LineOrientation orientation = LineOrientation::kVertical);
 
 }  // namespace colorscan::core

@@ -101,6 +101,25 @@ TEST(LaserLine, AmbientSubtractionRemovesAFixedBrightPattern) {
   EXPECT_THROW(ExtractLaserLine(picture, Image8(128, 16, 1), PixelFormat::kMono8), InputError);
 }
 
+TEST(LaserLine, HorizontalLinesAreSearchedColumnByColumn) {
+  const auto center = [](int v) { return 60.0 + 0.21 * v; };
+  const Image8 vertical = LinePicture(160, 120, center, 1.3, 170, 5);
+  Image8 horizontal(120, 160, 1);  // the same line turned: it runs along the rows
+  for (int v = 0; v < 120; ++v)
+    for (int u = 0; u < 160; ++u) horizontal.row(u)[v] = vertical.row(v)[u];
+  LaserLineOptions options;
+  options.orientation = LineOrientation::kHorizontal;
+  const auto samples = ExtractLaserLine(horizontal, PixelFormat::kBayerRG8, options);
+  ASSERT_EQ(samples.size(), 120u);
+  for (const LineSample& s : samples) {
+    double u = 0, v = 0;
+    SamplePixel(s, options.orientation, &u, &v);
+    EXPECT_EQ(u, s.row);                             // the column searched
+    // The line's sub-pixel row there; the last (odd) column copies the one before it.
+    EXPECT_NEAR(v, center(std::min(s.row, 118)), 0.05) << s.row;
+  }
+}
+
 TEST(LaserLine, BayerUsesRedSitesAndGivesEveryRow) {
   // A red laser on an RG8 mosaic: red sites see it fully, green and blue sites barely.
   const auto center = [](int v) { return 300.4 + 0.05 * v; };

@@ -59,6 +59,10 @@ TEST(LaserLineReference, FastPathMatchesTheReferenceOnRandomPictures) {
     options.window_half_width_px = 2 + int(rng() % 8);
     options.max_saturated_samples = int(rng() % 3);
     if (picture % 5 == 0) options.roi = {int(rng() % 20), 1, width / 2, height - 2};
+    if (picture % 7 == 0) {  // a horizontal line: the same picture searched column by column
+      options.orientation = LineOrientation::kHorizontal;
+      options.roi = {};
+    }
     const auto fast = ExtractLaserLine(image, format, options);
     ExpectSame(fast, ExtractLaserLineReference(image, format, options), picture);
     rows_found += fast.size();

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 
 #include <Eigen/Geometry>
 
@@ -92,6 +93,27 @@ TEST(LineTriangulator, RotatingModelAloneGivesThePerStepPoints) {
   none.laser.planes.clear();
   none.laser.rotating.reset();
   EXPECT_TRUE(LineTriangulator(none).Triangulate(0, samples).empty());
+}
+
+TEST(LineTriangulator, HorizontalLinesGiveThePointsOfTheirPixels) {
+  const Calibration cal = RigLikeCalibration();
+  const LineTriangulator vertical(cal), horizontal(cal, {4, LineOrientation::kHorizontal});
+  std::vector<LineSample> along_rows, along_columns;
+  for (int i = 0; i < 200; ++i) {
+    const float u = 100.25f + 5.5f * i, v = 700.f - 2.f * i;  // integer rows for the first, integer columns
+    along_rows.push_back({int(v), u, 100, 1, 1});
+    along_columns.push_back({int(std::lround(u)), v + 0.37f, 100, 1, 1});
+  }
+  for (const auto& [tri, samples, orientation] :
+       {std::tuple(&vertical, along_rows, LineOrientation::kVertical),
+        std::tuple(&horizontal, along_columns, LineOrientation::kHorizontal)}) {
+    const auto fast = tri->Triangulate(0, samples);
+    const auto reference = TriangulateLine(cal, 0, samples, orientation);
+    ASSERT_EQ(fast.size(), reference.size());
+    ASSERT_GT(fast.size(), 100u);
+    for (std::size_t i = 0; i < fast.size(); ++i)
+      EXPECT_LT((fast[i].x_in_world_mm - reference[i].x_in_world_mm).norm(), 2e-3);
+  }
 }
 
 TEST(LineTriangulator, SamplesOutsideThePictureAreSkipped) {
