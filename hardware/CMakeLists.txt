@@ -13,8 +13,10 @@ add_custom_command(
 colorscan_library(colorscan_hardware
   rig.cc
   sim/builtin_objects.cc
+  sim/line_truth.cc
   sim/ray_scene.cc
   sim/sim_devices.cc
+  sim/speckle.cc
   sim/sim_renderer.cc
   sim/sim_rig_config.cc
   sim/sim_world.cc
