@@ -1,6 +1,9 @@
 # app: the workflows, as a plain C++ library without Qt, and the entry points.
 colorscan_library(colorscan_app
   project/project.cc
+  project/raw_frame_file.cc
+  project/recovery.cc
+  project/reprocess.cc
   scan/scan_session.cc
   demo/demo.cc
   evaluation/ground_truth.cc)

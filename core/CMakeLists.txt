@@ -7,11 +7,25 @@ colorscan_library(colorscan_core
   camera/camera_model.cc
   evaluation/mesh_distance.cc
   frame/organized_frame.cc
+  geometry/model_frame.cc
   image/bayer.cc
+  image/line_region.cc
+  image/png_codec.cc
   io/atomic_file.cc
+  io/atomic_writer.cc
   io/json_fields.cc
+  io/lzf.cc
+  io/mapped_file.cc
   io/mesh_file.cc
+  io/model_file.cc
+  io/obj_writer.cc
+  io/pcd.cc
   io/ply.cc
+  io/ply_body.cc
+  io/ply_header.cc
+  io/ply_write.cc
+  io/stl.cc
+  io/xyz.cc
   laserline/laser_line.cc
   pipeline/frame_pipeline.cc
   render/point_render.cc

@@ -2,7 +2,9 @@ find_package(CLI11 REQUIRED)
 add_executable(colorscan-cli
   main.cc
   demo_command.cc
+  export_command.cc
   info_command.cc
+  reprocess_command.cc
   scan_command.cc
   terminal_progress.cc)
 target_link_libraries(colorscan-cli PRIVATE colorscan_app CLI11::CLI11)

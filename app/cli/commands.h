@@ -11,5 +11,7 @@ using Runner = std::function<int()>;
 void AddScanCommand(CLI::App& app, Runner& run);
 void AddInfoCommand(CLI::App& app, Runner& run);
 void AddDemoCommand(CLI::App& app, Runner& run);
+void AddExportCommand(CLI::App& app, Runner& run);
+void AddReprocessCommand(CLI::App& app, Runner& run);
 
 }  // namespace colorscan::app::cli

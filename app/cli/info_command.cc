@@ -6,6 +6,7 @@
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
 #include "core/io/mesh_file.h"
+#include "core/io/model_file.h"
 #include "core/io/ply.h"
 
 namespace colorscan::app::cli {
@@ -47,7 +48,10 @@ void PrintProject(const std::string& dir) {
             << m.calibration_source << ")\n  frames: " << m.frames.size() << ", points: " << points << "\n";
   for (const auto& f : m.frames)
     std::cout << "    " << f.file << ": " << f.points << " points, " << f.step_count << " steps, " << f.scan_seconds
-              << " s\n";
+              << " s" << (f.raw_file.empty() ? "" : ", raw pictures kept") << "\n";
+  std::cout << "  format version " << m.read_from_version
+            << (m.read_from_version < ProjectManifest::kVersion ? " (migrated on reading)" : "") << ", planned frames "
+            << m.plan.frames << ", stride " << m.plan.step_stride << "\n";
 }
 
 int RunInfo(const std::string& path) {
@@ -59,21 +63,15 @@ int RunInfo(const std::string& path) {
     return 0;
   }
   const std::string ext = fs::path(path).extension().string();
-  if (ext == ".ply") {
-    PrintCloud(path, core::ReadPly(path));
-  } else if (ext == ".obj") {
-    const core::TriangleMesh mesh = core::ReadObj(path);
-    core::PointCloud cloud;
-    cloud.positions_mm = mesh.vertices_mm;
-    cloud.colors = mesh.colors;
-    cloud.faces = mesh.faces;
-    PrintCloud(path, cloud);
+  if (const auto format = core::ModelFormatForPath(path)) {  // .ply .obj .stl .xyz .csv .pcd
+    PrintCloud(path, core::ReadModel(path));
+    std::cout << "  format: " << core::ModelFormatName(*format) << ", units: mm\n";
   } else if (fs::path(path).filename() == "project.json") {
     PrintProject(fs::path(path).parent_path().string());
   } else if (ext == ".json") {
     PrintCalibration(path, core::ReadCalibration(path));
   } else {
-    throw core::InputError(path + ": unknown file type '" + ext + "' (expected .ply, .obj, a calibration .json or a project)");
+    throw core::InputError(path + ": unknown file type '" + ext + "' (expected .ply, .obj, .stl, .xyz, .csv, .pcd, a calibration .json or a project)");
   }
   return 0;
 }
@@ -82,7 +80,7 @@ int RunInfo(const std::string& path) {
 
 void AddInfoCommand(CLI::App& app, Runner& run) {
   auto path = std::make_shared<std::string>();
-  CLI::App* info = app.add_subcommand("info", "Describe a PLY/OBJ file, a calibration file or a project");
+  CLI::App* info = app.add_subcommand("info", "Describe a model file (PLY, OBJ, STL, XYZ, CSV, PCD), a calibration file or a project");
   info->add_option("FILE", *path, "the file or project folder")->required();
   info->callback([path, &run] { run = [path] { return RunInfo(*path); }; });
 }

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app::cli::AddScanCommand(app, run);
   app::cli::AddInfoCommand(app, run);
   app::cli::AddDemoCommand(app, run);
+  app::cli::AddExportCommand(app, run);
+  app::cli::AddReprocessCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -4,6 +4,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/terminal_progress.h"
 #include "app/project/project.h"
+#include "app/project/recovery.h"
 #include "app/scan/scan_session.h"
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
@@ -23,9 +24,51 @@ struct ScanArguments {
   unsigned seed = 1;
   bool force = false;
   bool quiet = false;
+  bool keep_raw = false;
+  std::string resume;  // a project folder to carry on
 };
 
+int ReportScan(const ScanResult& result, const std::string& dir) {
+  std::size_t points = 0;
+  for (const auto& f : result.manifest.frames) points += f.points;
+  std::cout << "scanned " << result.manifest.frames.size() << " frame(s), " << points << " points, into " << dir << "\n";
+  if (result.cancelled) {
+    std::cerr << "colorscan-cli: interrupted: laser off, " << result.manifest.frames.size()
+              << " completed frame(s) kept in " << dir << " (carry on with: scan --resume " << dir << ")\n";
+    return 130;
+  }
+  return 0;
+}
+
+// `scan --resume PROJECT`: recover the project (app/project/recovery.h), then scan the frames
+// its plan still lacks with the rig, calibration copy and settings it was started with.
+int RunResume(const ScanArguments& a) {
+  const RecoveryReport recovered = RecoverProject(a.resume);
+  for (const auto& f : recovered.removed_files) std::cerr << "colorscan-cli: removed the leftover " << f << "\n";
+  for (int i : recovered.adopted_frames) std::cerr << "colorscan-cli: frame " << i << " was complete on disk: kept\n";
+  const ProjectManifest& m = recovered.manifest;
+  const int next = m.frames.empty() ? 0 : m.frames.back().index + 1;
+  if (next >= m.plan.frames) {
+    std::cout << a.resume << ": all " << m.plan.frames << " planned frame(s) are scanned; nothing to resume\n";
+    return 0;
+  }
+  const core::Calibration calibration = core::ReadCalibration(a.resume + "/" + m.calibration_file);
+  hw::Rig rig = hw::OpenRig(m.rig, {m.plan.object, m.plan.seed});
+  TerminalProgress progress(a.quiet);
+  CancelOnSignal cancel_on_signal(progress);
+  ScanOptions options;
+  options.frames = m.plan.frames;
+  options.project_dir = a.resume;
+  options.frame.step_stride = m.plan.step_stride;
+  options.first_frame = next;
+  options.plan = m.plan;
+  std::cerr << "colorscan-cli: resuming " << a.resume << " at frame " << next << " of " << m.plan.frames << "\n";
+  return ReportScan(ScanProject(rig, calibration, m.rig, m.calibration_source, options, progress), a.resume);
+}
+
 int RunScan(const ScanArguments& a) {
+  if (!a.resume.empty()) return RunResume(a);
+  if (a.out.empty()) throw core::InputError("--out is required (or --resume PROJECT)");
   // Check all input before touching anything on disk.
   core::Calibration calibration;
   if (!a.calibration.empty()) calibration = core::ReadCalibration(a.calibration);
@@ -52,18 +95,12 @@ int RunScan(const ScanArguments& a) {
   options.frames = a.frames;
   options.project_dir = a.out;
   options.frame.step_stride = a.stride;
-  const ScanResult result = ScanProject(rig, calibration, a.rig,
-                                        a.calibration.empty() ? "simulator truth" : a.calibration, options, progress);
-  std::size_t points = 0;
-  for (const auto& f : result.manifest.frames) points += f.points;
-  std::cout << "scanned " << result.manifest.frames.size() << " frame(s), " << points << " points, into " << a.out
-            << "\n";
-  if (result.cancelled) {
-    std::cerr << "colorscan-cli: interrupted: laser off, " << result.manifest.frames.size()
-              << " completed frame(s) kept in " << a.out << "\n";
-    return 130;
-  }
-  return 0;
+  // The object by absolute path, so `scan --resume` finds it from any folder.
+  const std::string object = a.object.empty() ? "" : std::filesystem::absolute(a.object).string();
+  options.plan = {a.frames, a.stride, a.seed, object, a.keep_raw};
+  return ReportScan(ScanProject(rig, calibration, a.rig, a.calibration.empty() ? "simulator truth" : a.calibration,
+                                options, progress),
+                    a.out);
 }
 }  // namespace
 
@@ -78,7 +115,10 @@ void AddScanCommand(CLI::App& app, Runner& run) {
       ->capture_default_str();
   scan->add_option("--stride", args->stride, "use every Nth laser step (1 = all)")->check(CLI::Range(1, 64))->capture_default_str();
   scan->add_option("--seed", args->seed, "simulated rigs: noise and object placement")->capture_default_str();
-  scan->add_option("--out", args->out, "the project folder to write")->required();
+  scan->add_option("--out", args->out, "the project folder to write (required unless --resume)");
+  scan->add_option("--resume", args->resume, "carry on an interrupted scan of this project with its own settings")
+      ->excludes(scan->get_option("--out"));
+  scan->add_flag("--keep-raw", args->keep_raw, "keep the raw pictures (about 13 MB a frame) for `reprocess`");
   scan->add_flag("--force", args->force, "write into an existing, non-empty --out folder");
   scan->add_flag("--quiet", args->quiet, "no progress bar");
   scan->callback([args, &run] { run = [args] { return RunScan(*args); }; });

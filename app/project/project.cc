@@ -29,6 +29,40 @@ std::string FrameFileName(int index) {
   return name;
 }
 
+std::string RawFileName(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "raw/frame_%03d.raw", index);
+  return name;
+}
+
+namespace {
+
+// Version 1 (the spine) had no scan plan: the frames it lists are all it planned, with every
+// step, seed 1 and the built-in object (the only settings the spine's scan wrote projects with
+// a plan-less manifest for).
+void MigrateV1ToV2(Json& root) {
+  const std::size_t frames = root.contains("frames") && root["frames"].is_array() ? root["frames"].size() : 0;
+  root["scan"] = {{"frames", frames}, {"step_stride", 1}, {"seed", 1}, {"object", ""}, {"keep_raw", false}};
+  root["version"] = 2;
+}
+
+// Brings a manifest of any older version up to kVersion, one step at a time.
+void MigrateManifest(Json& root, int version) {
+  if (version < 2) MigrateV1ToV2(root);
+}
+
+ScanPlan ReadPlan(const core::JsonFields& f, const Json& plan) {
+  ScanPlan p;
+  p.frames = f.Integer(f.Get(plan, "frames", "scan"), "scan.frames", 0, 100000);
+  p.step_stride = f.Integer(f.Get(plan, "step_stride", "scan"), "scan.step_stride", 1, 64);
+  p.seed = unsigned(f.NumberIn(f.Get(plan, "seed", "scan"), "scan.seed", 0, 4294967295.0));
+  p.object = f.String(f.Get(plan, "object", "scan"), "scan.object");
+  p.keep_raw = f.Bool(f.Get(plan, "keep_raw", "scan"), "scan.keep_raw");
+  return p;
+}
+
+}  // namespace
+
 void WriteManifest(const std::string& project_dir, const ProjectManifest& manifest) {
   Json frames = Json::array();
   for (const FrameRecord& f : manifest.frames) {
@@ -40,13 +74,18 @@ void WriteManifest(const std::string& project_dir, const ProjectManifest& manife
                       {"color_exposure_us", f.color_exposure_us},
                       {"laser_exposure_us", f.laser_exposure_us},
                       {"scan_seconds", f.scan_seconds}});
+    if (!f.raw_file.empty()) frames.back()["raw"] = f.raw_file;
   }
+  const ScanPlan& p = manifest.plan;
+  const Json plan = {{"frames", p.frames}, {"step_stride", p.step_stride}, {"seed", p.seed}, {"object", p.object},
+                     {"keep_raw", p.keep_raw}};
   const Json root = {{"format", "colorscan-project"},
                      {"version", ProjectManifest::kVersion},
                      {"rig", manifest.rig},
                      {"calibration", manifest.calibration_file},
                      {"calibration_source", manifest.calibration_source},
                      {"units", "mm"},
+                     {"scan", plan},
                      {"frames", frames}};
   core::WriteFileAtomically(project_dir + "/project.json", root.dump(2) + "\n");
 }
@@ -54,13 +93,17 @@ void WriteManifest(const std::string& project_dir, const ProjectManifest& manife
 ProjectManifest ReadManifest(const std::string& project_dir) {
   const std::string path = project_dir + "/project.json";
   const core::JsonFields f(path);
-  const Json root = f.Parse(core::ReadWholeFile(path));
+  Json root = f.Parse(core::ReadWholeFile(path));
+  if (!root.is_object()) f.Fail("(top level)", "a JSON object");
   if (f.String(f.Get(root, "format", ""), "format") != "colorscan-project") f.Fail("format", "\"colorscan-project\"");
   const int version = f.Integer(f.Get(root, "version", ""), "version", 0, 1000000);
   if (version > ProjectManifest::kVersion)
     f.Fail("version", "at most " + std::to_string(ProjectManifest::kVersion) + " (the project was written by a newer colorscan)");
   if (version < 1) f.Fail("version", "1 or more");
+  MigrateManifest(root, version);
   ProjectManifest m;
+  m.read_from_version = version;
+  m.plan = ReadPlan(f, f.Get(root, "scan", ""));
   m.rig = f.String(f.Get(root, "rig", ""), "rig");
   m.calibration_file = f.String(f.Get(root, "calibration", ""), "calibration");
   if (root.contains("calibration_source")) m.calibration_source = f.String(root["calibration_source"], "calibration_source");
@@ -78,6 +121,7 @@ ProjectManifest ReadManifest(const std::string& project_dir) {
     if (fr.contains("color_exposure_us")) r.color_exposure_us = f.Number(fr["color_exposure_us"], at + ".color_exposure_us");
     if (fr.contains("laser_exposure_us")) r.laser_exposure_us = f.Number(fr["laser_exposure_us"], at + ".laser_exposure_us");
     if (fr.contains("scan_seconds")) r.scan_seconds = f.Number(fr["scan_seconds"], at + ".scan_seconds");
+    if (fr.contains("raw")) r.raw_file = f.String(fr["raw"], at + ".raw");
     m.frames.push_back(r);
   }
   return m;

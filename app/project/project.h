@@ -10,6 +10,15 @@
 
 namespace colorscan::app {
 
+// What a scan was asked to do, kept so that `scan --resume` carries on exactly (version 2).
+struct ScanPlan {
+  int frames = 0;          // frames planned in all
+  int step_stride = 1;     // every Nth laser step
+  unsigned seed = 1;       // simulated rigs: noise and object placement
+  std::string object;      // simulated rigs: the mesh put into the rig ("" = the built-in one)
+  bool keep_raw = false;   // raw pictures kept for `reprocess` (docs/project-format.md)
+};
+
 struct FrameRecord {
   int index = 0;
   std::string file;             // relative to the project folder
@@ -17,20 +26,27 @@ struct FrameRecord {
   int first_step = 0, step_count = 0;
   double color_exposure_us = 0, laser_exposure_us = 0;
   double scan_seconds = 0;
+  std::string raw_file;         // relative; "" when the raw pictures were not kept
 };
 
 struct ProjectManifest {
-  static constexpr int kVersion = 1;
+  // 1: the spine's layout. 2: adds "scan" (the plan) and each frame's "raw" file. Older
+  // manifests are migrated forward on reading (MigrateManifest in project.cc); newer ones are
+  // refused, never misread.
+  static constexpr int kVersion = 2;
   std::string rig;
   std::string calibration_file = "calibration.json";
   std::string calibration_source;  // "simulator truth" or the path it was copied from
   std::vector<FrameRecord> frames;
+  ScanPlan plan;
+  int read_from_version = kVersion;  // the version the file had when read (before migration)
 };
 
 // Refuses (core::InputError) an existing, non-empty folder unless `force`; creates it.
 void PrepareOutputDirectory(const std::string& path, bool force);
 
 std::string FrameFileName(int index);  // "frames/frame_007.ply"
+std::string RawFileName(int index);    // "raw/frame_007.raw"
 void WriteManifest(const std::string& project_dir, const ProjectManifest& manifest);
 // Throws core::InputError naming the file and field.
 ProjectManifest ReadManifest(const std::string& project_dir);

@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
+#include "app/project/raw_frame_file.h"
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
 #include "core/io/ply.h"
@@ -48,6 +50,7 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
   rig.filter->MoveTo(hw::Filter::Position::kOpen);
   const hw::Picture color = rig.camera->Grab(options.grab_timeout);
   pipeline.SetColorPicture(color.image, color.format);
+  if (options.on_color_picture) options.on_color_picture(color);
 
   rig.filter->MoveTo(hw::Filter::Position::kClosed);
   const int stride = std::max(1, options.step_stride);
@@ -61,6 +64,7 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
     rig.laser_stepper->MoveTo(step);
     const hw::Picture picture = GrabLaserPicture(rig, options.grab_timeout);
     pipeline.AddLaserPicture(step, picture.image, picture.format);
+    if (options.on_laser_picture) options.on_laser_picture(step, picture);
     progress.Report("laser sweep", std::size_t(i + 1), std::size_t(total));
   }
   rig.filter->MoveTo(hw::Filter::Position::kOpen);
@@ -72,18 +76,31 @@ ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const
   namespace fs = std::filesystem;
   const std::string& dir = options.project_dir;
   fs::create_directories(dir + "/frames");
-  core::WriteCalibration(dir + "/calibration.json", calibration);
   ScanResult result;
-  result.manifest.rig = rig_name;
-  result.manifest.calibration_source = calibration_source;
-  WriteManifest(dir, result.manifest);
-  if (rig.simulation) rig.simulation->WriteGroundTruth(dir + "/ground_truth", options.frames);
+  if (options.first_frame > 0) {
+    result.manifest = ReadManifest(dir);  // resuming: the project is already set up
+  } else {
+    core::WriteCalibration(dir + "/calibration.json", calibration);
+    result.manifest.rig = rig_name;
+    result.manifest.calibration_source = calibration_source;
+    result.manifest.plan = options.plan;
+    result.manifest.plan.frames = options.frames;
+    WriteManifest(dir, result.manifest);
+    if (rig.simulation) rig.simulation->WriteGroundTruth(dir + "/ground_truth", options.frames);
+  }
 
-  for (int index = 0; index < options.frames; ++index) {
+  for (int index = options.first_frame; index < options.frames; ++index) {
     const auto start = std::chrono::steady_clock::now();
     rig.positioner->PlaceForFrame(index);
     bool cancelled = false;
-    const core::OrganizedFrame frame = ScanFrame(rig, calibration, options.frame, progress, &cancelled);
+    FrameScanOptions frame_options = options.frame;
+    std::optional<RawFrameRecorder> raw;  // the raw pictures, for `reprocess`
+    if (result.manifest.plan.keep_raw) {
+      raw.emplace();
+      frame_options.on_color_picture = [&raw](const hw::Picture& p) { raw->SetColor(p); };
+      frame_options.on_laser_picture = [&raw](int step, const hw::Picture& p) { raw->AddLaser(step, p); };
+    }
+    const core::OrganizedFrame frame = ScanFrame(rig, calibration, frame_options, progress, &cancelled);
     if (cancelled) {
       result.cancelled = true;  // the interrupted frame is left out, cleanly
       break;
@@ -92,6 +109,11 @@ ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const
     record.index = index;
     record.file = FrameFileName(index);
     const core::PointCloud cloud = frame.ToPointCloud();
+    if (raw) {  // before the points: a frame on disk always has its raw pictures
+      record.raw_file = RawFileName(index);
+      fs::create_directories(dir + "/raw");
+      raw->Write(dir + "/" + record.raw_file);
+    }
     core::WritePly(dir + "/" + record.file, cloud);
     record.points = cloud.size();
     record.first_step = rig.sweep.first_step;

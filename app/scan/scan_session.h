@@ -20,6 +20,9 @@ struct FrameScanOptions {
   core::FramePipelineOptions pipeline;
   int step_stride = 1;  // 1: every step of the sweep; 2: every other (a quicker, coarser frame)
   std::chrono::milliseconds grab_timeout{2000};
+  // Called with each picture as it is taken (for keeping raw pictures); may be empty.
+  std::function<void(const hw::Picture&)> on_color_picture;
+  std::function<void(int step, const hw::Picture&)> on_laser_picture;
 };
 
 // Scans the frame the object is placed for now. Returns the organized frame; when cancelled,
@@ -31,6 +34,11 @@ struct ScanOptions {
   int frames = 1;
   std::string project_dir;
   FrameScanOptions frame;
+  // Resuming (`scan --resume`): the frames before this one are already in the project, whose
+  // manifest (recovered, app/project/recovery.h) is carried on; nothing else is rewritten.
+  int first_frame = 0;
+  // Kept in the manifest so a resume carries on exactly; `plan.frames` is set from `frames`.
+  ScanPlan plan;
 };
 
 struct ScanResult {

@@ -1,6 +1,7 @@
 #include "core/io/mesh_file.h"
 
 #include <filesystem>
+#include <algorithm>
 #include <map>
 
 #include <opencv2/imgcodecs.hpp>
@@ -62,6 +63,18 @@ TriangleMesh ReadObj(const std::string& path) {
 
   TriangleMesh mesh;
   std::map<std::pair<int, int>, std::int32_t> vertex_of;  // (position, texcoord) -> mesh vertex
+  // Without textures or per-material colors every position is one vertex: keep the file's
+  // order (and its unreferenced vertices), so a model written and read back is the same.
+  const bool any_texture = std::any_of(textures.begin(), textures.end(), [](const cv::Mat& t) { return !t.empty(); });
+  if (!any_texture && (has_vertex_colors || materials.empty())) {
+    for (std::size_t v = 0; 3 * v + 2 < attrib.vertices.size(); ++v) {
+      vertex_of.emplace(std::make_pair(int(v), -1), std::int32_t(v));
+      mesh.vertices_mm.emplace_back(attrib.vertices[3 * v], attrib.vertices[3 * v + 1], attrib.vertices[3 * v + 2]);
+      mesh.colors.push_back(has_vertex_colors && 3 * v + 2 < attrib.colors.size()
+                                ? ToRgb8(attrib.colors[3 * v], attrib.colors[3 * v + 1], attrib.colors[3 * v + 2])
+                                : Rgb8{200, 200, 200});
+    }
+  }
   for (const auto& shape : reader.GetShapes()) {
     const auto& indices = shape.mesh.indices;
     for (std::size_t f = 0; f * 3 + 2 < indices.size(); ++f) {
@@ -94,7 +107,15 @@ TriangleMesh ReadObj(const std::string& path) {
       mesh.faces.push_back(face);
     }
   }
-  if (mesh.vertices_mm.empty()) throw InputError(path + ": the OBJ file has no faces");
+  // A file of vertices only (a point cloud, as colorscan and CloudCompare write them).
+  if (mesh.faces.empty() && mesh.vertices_mm.empty()) {
+    for (std::size_t v = 0; 3 * v + 2 < attrib.vertices.size(); ++v) {
+      mesh.vertices_mm.emplace_back(attrib.vertices[3 * v], attrib.vertices[3 * v + 1], attrib.vertices[3 * v + 2]);
+      if (has_vertex_colors && 3 * v + 2 < attrib.colors.size())
+        mesh.colors.push_back(ToRgb8(attrib.colors[3 * v], attrib.colors[3 * v + 1], attrib.colors[3 * v + 2]));
+    }
+  }
+  if (mesh.vertices_mm.empty()) throw InputError(path + ": the OBJ file has no vertices");
   return mesh;
 }
 

@@ -6,6 +6,7 @@
 // big endian, any property order and scalar type; unknown properties and elements are skipped.
 
 #include <string>
+#include <string_view>
 
 #include "core/geometry/point_cloud.h"
 
@@ -15,8 +16,10 @@ enum class PlyEncoding { kBinaryLittleEndian, kAscii };
 
 // Throws InputError naming the file and what is wrong (missing, malformed, truncated).
 PointCloud ReadPly(const std::string& path);
+// The same from bytes in memory; `path` only names the source in messages (the fuzz target).
+PointCloud ReadPlyBytes(std::string_view bytes, const std::string& path);
 
-// Writes atomically (a temporary file beside `path`, flushed, then renamed).
+// Writes atomically (a temporary file beside `path`, streamed, flushed, then renamed).
 // Throws RuntimeError when the file cannot be written.
 void WritePly(const std::string& path, const PointCloud& cloud,
               PlyEncoding encoding = PlyEncoding::kBinaryLittleEndian);

@@ -9,3 +9,10 @@ colorscan_test(test_cli
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_cli colorscan-cli)
+colorscan_test(test_project_versions SOURCES test_project_versions.cc LIBS colorscan_app LABELS app)
+# Raw pictures kept, reprocessed with another calibration, against the ground truth.
+colorscan_test(test_reprocess SOURCES test_reprocess.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+# A real colorscan-cli scan killed with SIGKILL mid-scan, then resumed.
+colorscan_test(test_kill_resume SOURCES test_kill_resume.cc LIBS colorscan_app LABELS cli ONE_PROCESS)
+target_compile_definitions(test_kill_resume PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_kill_resume colorscan-cli)

@@ -7,5 +7,11 @@ colorscan_test(test_core
     test_mesh_distance.cc
     test_ply.cc
     test_triangulate.cc
+    test_formats.cc
+    test_bad_model_files.cc
+    test_atomic_writer.cc
+    test_model_frame.cc
   LIBS colorscan_core
   LABELS core)
+# Inputs the fuzzers found (tests/core/fuzz_regressions/) are replayed by test_bad_model_files.
+target_compile_definitions(test_core PRIVATE COLORSCAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

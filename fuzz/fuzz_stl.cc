@@ -1,0 +1,17 @@
+// libFuzzer target for the stl reader (docs/fuzzing.md): any input must be read or refused
+// with an InputError; a crash, a sanitizer report, another exception (std::bad_alloc from an
+// unbounded allocation) or a hang is a fault.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "core/common/errors.h"
+#include "core/io/stl.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    colorscan::core::ReadStlBytes(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.stl");
+  } catch (const colorscan::core::InputError&) {
+  }
+  return 0;
+}
