@@ -118,7 +118,7 @@ void AddScanCommand(CLI::App& app, Runner& run) {
   scan->add_option("--out", args->out, "the project folder to write (required unless --resume)");
   scan->add_option("--resume", args->resume, "carry on an interrupted scan of this project with its own settings")
       ->excludes(scan->get_option("--out"));
-  scan->add_flag("--keep-raw", args->keep_raw, "keep the raw pictures (about 13 MB a frame) for `reprocess`");
+  scan->add_flag("--keep-raw", args->keep_raw, "keep the raw pictures (about 3 MB a frame, docs/project-format.md) for `reprocess`");
   scan->add_flag("--force", args->force, "write into an existing, non-empty --out folder");
   scan->add_flag("--quiet", args->quiet, "no progress bar");
   scan->callback([args, &run] { run = [args] { return RunScan(*args); }; });

@@ -98,7 +98,8 @@ std::vector<Target> VertexTargets(const Element& vertices, PointCloud& cloud, co
     body.Fail("no x, y, z properties");
   CheckCountFits(vertices, body);
   const std::size_t n = vertices.count;
-  cloud.positions_mm.assign(n, Eigen::Vector3f::Zero());
+  if (n == 0) return std::vector<Target>(vertices.properties.size(), Target::kSkip);
+  cloud.positions_mm.resize(n);  // x, y and z are all present: every entry gets written
   if (HasProperty(vertices, {"red", "r", "diffuse_red"})) cloud.colors.assign(n, Rgb8{0, 0, 0});
   if (HasProperty(vertices, {"nx"})) cloud.normals.assign(n, Eigen::Vector3f::Zero());
   if (HasProperty(vertices, {"curvature"})) cloud.curvature.assign(n, 0.f);
@@ -153,12 +154,39 @@ void ReadFixedBinaryVertices(BodyReader& body, const Element& vertices, const st
   }
   if (vertices.count > body.remaining() / std::max<std::size_t>(record, 1)) body.Fail("the file is truncated");
   const bool swap = body.format() == Format::kBinaryBig;
+  // The common case (little-endian float positions/normals, uchar colors) is copied straight
+  // into place; everything else goes through the general conversion.
+  struct Field {
+    std::size_t offset;
+    Target target;
+    Scalar type;
+    float* float_out;        // base of a float array with `stride` floats per vertex, or null
+    std::uint8_t* byte_out;  // base of a byte array with 3 bytes per vertex, or null
+    std::size_t stride;
+  };
+  std::vector<Field> fields;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    if (targets[k] == Target::kSkip) continue;
+    Field f{offsets[k], targets[k], vertices.properties[k].type, nullptr, nullptr, 0};
+    const int t = int(targets[k]);
+    if (!swap && f.type == Scalar::kFloat32) {
+      if (targets[k] >= Target::kX && targets[k] <= Target::kZ)
+        f.float_out = cloud.positions_mm.front().data() + (t - int(Target::kX)), f.stride = 3;
+      else if (targets[k] >= Target::kNx && targets[k] <= Target::kNz)
+        f.float_out = cloud.normals.front().data() + (t - int(Target::kNx)), f.stride = 3;
+    } else if (f.type == Scalar::kUint8 && targets[k] >= Target::kRed && targets[k] <= Target::kBlue) {
+      f.byte_out = cloud.colors.front().data() + (t - int(Target::kRed));
+    }
+    fields.push_back(f);
+  }
+  static_assert(sizeof(Eigen::Vector3f) == 12 && sizeof(Rgb8) == 3, "packed vertex attributes");
   const char* base = body.data();
   for (std::size_t i = 0; i < vertices.count; ++i, base += record)
-    for (std::size_t k = 0; k < targets.size(); ++k)
-      if (targets[k] != Target::kSkip)
-        Assign(cloud, i, targets[k], Decode(base + offsets[k], vertices.properties[k].type, swap),
-               vertices.properties[k].type);
+    for (const Field& f : fields) {
+      if (f.float_out) std::memcpy(f.float_out + i * f.stride, base + f.offset, 4);
+      else if (f.byte_out) f.byte_out[3 * i] = std::uint8_t(base[f.offset]);
+      else Assign(cloud, i, f.target, Decode(base + f.offset, f.type, swap), f.type);
+    }
   body.Advance(record * vertices.count);
 }
 

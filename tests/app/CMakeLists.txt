@@ -16,3 +16,6 @@ colorscan_test(test_reprocess SOURCES test_reprocess.cc LIBS colorscan_app LABEL
 colorscan_test(test_kill_resume SOURCES test_kill_resume.cc LIBS colorscan_app LABELS cli ONE_PROCESS)
 target_compile_definitions(test_kill_resume PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_kill_resume colorscan-cli)
+colorscan_test(test_cli_formats SOURCES test_cli_formats.cc LIBS colorscan_core LABELS cli)
+target_compile_definitions(test_cli_formats PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_cli_formats colorscan-cli)
