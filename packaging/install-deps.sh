@@ -22,6 +22,12 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # GUI tests under a virtual X server with software OpenGL, and screenshots
   xvfb xauth libgl1-mesa-dri mesa-utils imagemagick
+  # interoperability tests: VTK's and Open3D's readers from Python (tests/interop, issue 8)
+  python3-vtk9 python3-open3d
+  # libFuzzer targets of the model readers (fuzz/, docs/fuzzing.md), built with clang
+  clang libclang-rt-14-dev
+  # the .deb install check in a fresh Debian 12 chroot (docs/packaging.md)
+  debootstrap dpkg-dev
 )
 
 missing=()

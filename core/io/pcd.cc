@@ -74,6 +74,7 @@ void CheckFields(Header& h, const std::string& path) {
     h.record_bytes += std::size_t(f.size) * std::size_t(f.count);
   }
   if (!x || !y || !z) throw fail("no x, y, z fields");
+  if (h.record_bytes > (1 << 20)) throw fail("a point of " + std::to_string(h.record_bytes) + " bytes (at most 1 MB)");
 }
 
 Header ParseHeader(std::string_view bytes, const std::string& path) {
@@ -123,6 +124,8 @@ Header ParseHeader(std::string_view bytes, const std::string& path) {
     if (height != 0 && width > (std::size_t(1) << 40) / height) throw fail("WIDTH x HEIGHT is too large");
     h.points = width * height;
   }
+  // At most 2^40 points: the products below (points x record bytes) cannot overflow.
+  if (h.points > (std::size_t(1) << 40)) throw fail("POINTS " + std::to_string(h.points) + " is too large");
   CheckFields(h, path);
   return h;
 }
@@ -232,7 +235,7 @@ PointCloud ReadAscii(std::string_view body, const Header& h, const std::string& 
         std::uint32_t raw = 0;
         if (f.use == Use::kRgb) {
           if (f.type == 'F') { const float packed = float(value); std::memcpy(&raw, &packed, 4); }
-          else raw = std::uint32_t(std::clamp(value, 0.0, 4294967295.0));
+          else if (std::isfinite(value)) raw = std::uint32_t(std::clamp(value, 0.0, 4294967295.0));  // NaN: found by fuzz_pcd
         }
         v.Set(f.use, value, raw);
       }

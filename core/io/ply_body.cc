@@ -14,7 +14,8 @@ void BodyReader::Fail(const std::string& what) const {
 
 std::size_t BodyReader::ReadListCount(Scalar count_type, Scalar item_type) {
   const double value = Read(count_type);
-  if (value < 0) Fail("a negative list length");
+  // An ASCII count may be anything a number can be ("nan", "1e30"): only 0..2^32 is a length.
+  if (!(value >= 0 && value <= 4294967295.0)) Fail("a bad list length");
   const std::size_t count = static_cast<std::size_t>(value);
   const std::size_t item_bytes = format_ == Format::kAscii ? 2 : SizeOf(item_type);
   if (count > remaining() / item_bytes + 1)

@@ -73,6 +73,10 @@ TEST_F(BadFiles, PlyWrongTypesAndCountsAreNamed) {
                 "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
                 "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n3 0 1 7\n",
                 ReadPly, "face 0 names vertex 1");
+  ExpectRefused("nanlist.ply",
+                "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\nnan 0 0 0\n",
+                ReadPly, "bad list length");
   ExpectRefused("garbage.ply", std::string("\x7f" "ELF\x02\x01\x01", 7) + std::string(5000, 'x'), ReadPly, "not a valid PLY");
   ExpectRefused("noend.ply", "ply\nformat ascii 1.0\n" + std::string(2 << 20, ' '), ReadPly, "no 'end_header'");
 }
@@ -100,6 +104,11 @@ TEST_F(BadFiles, PcdHostileHeadersAreNamed) {
                                std::string(reinterpret_cast<const char*>(sizes), 8) + "abcd",
                 ReadPcd, "compressed sizes");
   ExpectRefused("nodata.pcd", head + "POINTS 1\n", ReadPcd, "no DATA line");
+  // 2^62 points of 12 bytes: the byte count would wrap around to 0 and match empty data.
+  const std::uint32_t zero[2] = {0, 0};
+  ExpectRefused("wrap.pcd", head + "POINTS 4611686018427387904\nDATA binary_compressed\n" +
+                                std::string(reinterpret_cast<const char*>(zero), 8),
+                ReadPcd, "too large");
 }
 
 TEST_F(BadFiles, EveryReaderRefusesBinaryGarbage) {
