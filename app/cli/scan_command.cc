@@ -116,9 +116,12 @@ void AddScanCommand(CLI::App& app, Runner& run) {
   scan->add_option("--stride", args->stride, "use every Nth laser step (1 = all)")->check(CLI::Range(1, 64))->capture_default_str();
   scan->add_option("--seed", args->seed, "simulated rigs: noise and object placement")->capture_default_str();
   scan->add_option("--out", args->out, "the project folder to write (required unless --resume)");
-  scan->add_option("--resume", args->resume, "carry on an interrupted scan of this project with its own settings")
-      ->excludes(scan->get_option("--out"));
   scan->add_flag("--keep-raw", args->keep_raw, "keep the raw pictures (about 3 MB a frame, docs/project-format.md) for `reprocess`");
+  CLI::Option* resume =
+      scan->add_option("--resume", args->resume, "carry on an interrupted scan of this project with its own settings");
+  // A resume takes every setting from the project: giving one again would be ignored, so it is refused.
+  for (const char* name : {"--out", "--rig", "--object", "--calibration", "--frames", "--stride", "--seed", "--keep-raw"})
+    resume->excludes(scan->get_option(name));
   scan->add_flag("--force", args->force, "write into an existing, non-empty --out folder");
   scan->add_flag("--quiet", args->quiet, "no progress bar");
   scan->callback([args, &run] { run = [args] { return RunScan(*args); }; });

@@ -102,6 +102,9 @@ TEST_F(CliFormats, ReprocessRefusesBadInputWithTwo) {
   EXPECT_NE(r.err.find("not a project"), std::string::npos) << r.err;
   r = Run("scan --resume " + Path("a") + " --out " + Path("b"));
   EXPECT_EQ(r.exit_code, 2);
+  r = Run("scan --resume " + Path("a") + " --frames 3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
 }
 
 }  // namespace
