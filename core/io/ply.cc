@@ -157,25 +157,32 @@ void ReadFixedBinaryVertices(BodyReader& body, const Element& vertices, const st
   // The common case (little-endian float positions/normals, uchar colors) is copied straight
   // into place; everything else goes through the general conversion.
   struct Field {
-    std::size_t offset;
+    std::size_t offset;  // in the record
     Target target;
     Scalar type;
-    float* float_out;        // base of a float array with `stride` floats per vertex, or null
-    std::uint8_t* byte_out;  // base of a byte array with 3 bytes per vertex, or null
-    std::size_t stride;
+    char* out = nullptr;        // a direct copy: where vertex 0's bytes go, or null
+    std::size_t out_stride = 0; // bytes from one vertex's destination to the next
+    std::size_t bytes = 0;      // bytes copied
   };
   std::vector<Field> fields;
   for (std::size_t k = 0; k < targets.size(); ++k) {
     if (targets[k] == Target::kSkip) continue;
-    Field f{offsets[k], targets[k], vertices.properties[k].type, nullptr, nullptr, 0};
+    Field f{offsets[k], targets[k], vertices.properties[k].type};
     const int t = int(targets[k]);
     if (!swap && f.type == Scalar::kFloat32) {
       if (targets[k] >= Target::kX && targets[k] <= Target::kZ)
-        f.float_out = cloud.positions_mm.front().data() + (t - int(Target::kX)), f.stride = 3;
+        f.out = reinterpret_cast<char*>(cloud.positions_mm.front().data() + (t - int(Target::kX))), f.out_stride = 12, f.bytes = 4;
       else if (targets[k] >= Target::kNx && targets[k] <= Target::kNz)
-        f.float_out = cloud.normals.front().data() + (t - int(Target::kNx)), f.stride = 3;
+        f.out = reinterpret_cast<char*>(cloud.normals.front().data() + (t - int(Target::kNx))), f.out_stride = 12, f.bytes = 4;
     } else if (f.type == Scalar::kUint8 && targets[k] >= Target::kRed && targets[k] <= Target::kBlue) {
-      f.byte_out = cloud.colors.front().data() + (t - int(Target::kRed));
+      f.out = reinterpret_cast<char*>(cloud.colors.front().data() + (t - int(Target::kRed))), f.out_stride = 3, f.bytes = 1;
+    }
+    // x, y, z (or nx, ny, nz, or red, green, blue) side by side in both places: one copy.
+    Field* last = fields.empty() ? nullptr : &fields.back();
+    if (f.out && last && last->out && last->out + last->bytes == f.out && last->offset + last->bytes == f.offset &&
+        last->out_stride == f.out_stride) {
+      last->bytes += f.bytes;
+      continue;
     }
     fields.push_back(f);
   }
@@ -183,8 +190,7 @@ void ReadFixedBinaryVertices(BodyReader& body, const Element& vertices, const st
   const char* base = body.data();
   for (std::size_t i = 0; i < vertices.count; ++i, base += record)
     for (const Field& f : fields) {
-      if (f.float_out) std::memcpy(f.float_out + i * f.stride, base + f.offset, 4);
-      else if (f.byte_out) f.byte_out[3 * i] = std::uint8_t(base[f.offset]);
+      if (f.out) std::memcpy(f.out + i * f.out_stride, base + f.offset, f.bytes);
       else Assign(cloud, i, f.target, Decode(base + f.offset, f.type, swap), f.type);
     }
   body.Advance(record * vertices.count);

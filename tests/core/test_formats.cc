@@ -2,6 +2,7 @@
 // write them (docs/formats.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "core/common/errors.h"
@@ -197,6 +198,36 @@ TEST_F(Formats, PcdBinaryCompressedIsRead) {
   const std::uint32_t sizes[2] = {std::uint32_t(lzf.size()), std::uint32_t(raw.size())};
   WriteBytes("c.pcd", PcdHeader("binary_compressed", 2) + std::string(reinterpret_cast<const char*>(sizes), 8) + lzf);
   ExpectTwoPcdPoints(ReadPcd(Path("c.pcd")));
+}
+
+// Binary vertices in another program's order and types, in both byte orders: the copy fast
+// path must only take the fields it can copy and convert the rest.
+TEST_F(Formats, BinaryPlyOfOtherOrdersAndTypesIsReadInBothByteOrders) {
+  for (const bool big : {false, true}) {
+    std::string bytes = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                        " 1.0\nelement vertex 2\nproperty double z\nproperty float x\nproperty uchar junk\n"
+                        "property float y\nproperty uchar blue\nproperty uchar green\nproperty uchar red\nend_header\n";
+    auto put = [&](auto value) {
+      char raw[sizeof value];
+      std::memcpy(raw, &value, sizeof value);
+      if (big) std::reverse(raw, raw + sizeof value);
+      bytes.append(raw, sizeof value);
+    };
+    for (int i = 0; i < 2; ++i) {
+      put(double(3 + 10 * i));
+      put(float(1 + 10 * i));
+      put(std::uint8_t(99));
+      put(float(2 + 10 * i));
+      put(std::uint8_t(30 + i));
+      put(std::uint8_t(20 + i));
+      put(std::uint8_t(10 + i));
+    }
+    WriteBytes("o.ply", bytes);
+    const PointCloud c = ReadModel(Path("o.ply"));
+    ASSERT_EQ(c.size(), 2u);
+    EXPECT_EQ(c.positions_mm[1], Eigen::Vector3f(11, 12, 13)) << (big ? "big" : "little");
+    EXPECT_EQ(c.colors[1], (Rgb8{11, 21, 31})) << (big ? "big" : "little");
+  }
 }
 
 TEST_F(Formats, EveryWritableFormatIsChosenByNameAndExtension) {
