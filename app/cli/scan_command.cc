@@ -42,7 +42,7 @@ int ReportScan(const ScanResult& result, const std::string& dir) {
 
 // `scan --resume PROJECT`: recover the project (app/project/recovery.h), then scan the frames
 // its plan still lacks with the rig, calibration copy and settings it was started with.
-int RunResume(const ScanArguments& a) {
+int RunResume(const ScanArguments& a, core::Progress& progress) {
   const RecoveryReport recovered = RecoverProject(a.resume);
   for (const auto& f : recovered.removed_files) std::cerr << "colorscan-cli: removed the leftover " << f << "\n";
   for (int i : recovered.adopted_frames) std::cerr << "colorscan-cli: frame " << i << " was complete on disk: kept\n";
@@ -54,8 +54,6 @@ int RunResume(const ScanArguments& a) {
   }
   const core::Calibration calibration = core::ReadCalibration(a.resume + "/" + m.calibration_file);
   hw::Rig rig = hw::OpenRig(m.rig, {m.plan.object, m.plan.seed});
-  TerminalProgress progress(a.quiet);
-  CancelOnSignal cancel_on_signal(progress);
   ScanOptions options;
   options.frames = m.plan.frames;
   options.project_dir = a.resume;
@@ -67,7 +65,11 @@ int RunResume(const ScanArguments& a) {
 }
 
 int RunScan(const ScanArguments& a) {
-  if (!a.resume.empty()) return RunResume(a);
+  // SIGINT/SIGTERM stop the scan cleanly from the first moment: opening a rig can take
+  // seconds, and a signal then must not kill the process (it ends at the first safe point).
+  TerminalProgress progress(a.quiet);
+  CancelOnSignal cancel_on_signal(progress);
+  if (!a.resume.empty()) return RunResume(a, progress);
   if (a.out.empty()) throw core::InputError("--out is required (or --resume PROJECT)");
   // Check all input before touching anything on disk.
   core::Calibration calibration;
@@ -89,8 +91,6 @@ int RunScan(const ScanArguments& a) {
                            std::to_string(rig.camera->WidthPx()) + "x" + std::to_string(rig.camera->HeightPx()));
   PrepareOutputDirectory(a.out, a.force);
 
-  TerminalProgress progress(a.quiet);
-  CancelOnSignal cancel_on_signal(progress);
   ScanOptions options;
   options.frames = a.frames;
   options.project_dir = a.out;

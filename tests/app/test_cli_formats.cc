@@ -1,6 +1,7 @@
 // export, info and reprocess as a user meets them: formats by name and extension, exit code 2
 // with the problem named on bad input, and nothing overwritten.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <filesystem>
@@ -24,7 +25,7 @@ class CliFormats : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           (std::string("colorscan_clifmt_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           (std::string("colorscan_clifmt_") + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     PointCloud mesh;

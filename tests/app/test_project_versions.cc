@@ -1,6 +1,7 @@
 // The manifest's format version: older manifests are migrated forward, never misread, and
 // recovery brings a project killed at any moment back to a consistent state.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -20,7 +21,7 @@ class ProjectDir : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = (fs::temp_directory_path() /
-            (std::string("colorscan_pv_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+            (std::string("colorscan_pv_") + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name()))
                .string();
     fs::remove_all(dir_);
     fs::create_directories(dir_ + "/frames");

@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the format tests: a scratch folder per test, and small models with known content.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,7 +15,7 @@ class ScratchDir : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() /
-           (std::string("colorscan_fmt_") + ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() + "_" +
+           (std::string("colorscan_fmt_") + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
