@@ -5,3 +5,4 @@ add_executable(colorscan-bench bench_main.cc bench_image.cc bench_laser_line.cc 
                                bench_frame.cc)
 target_link_libraries(colorscan-bench PRIVATE colorscan_hardware colorscan_core benchmark::benchmark)
 colorscan_warnings(colorscan-bench)
+target_sources(colorscan-bench PRIVATE bench_model_io.cc)  # model files, raw pictures (issue 8)

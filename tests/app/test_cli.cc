@@ -24,7 +24,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           (std::string("colorscan_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           (std::string("colorscan_cli_") + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -103,7 +104,7 @@ TEST(SimWorld, TheLaserLineAppearsOnlyWhileTheLaserIsOn) {
 }
 
 TEST(SimWorld, GroundTruthFilesAreWritten) {
-  const auto dir = std::filesystem::temp_directory_path() / "colorscan_gt_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("colorscan_gt_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   SimWorld world(DefaultSimRig(), MakeSphere({0, 0, 0}, 30, 40, {200, 100, 50}), 3);
   world.WriteGroundTruth(dir.string(), 4);
@@ -117,7 +118,7 @@ TEST(SimWorld, GroundTruthFilesAreWritten) {
 }
 
 TEST(SimWorld, ObjectsOfImplausibleSizeAreRefused) {
-  const auto path = (std::filesystem::temp_directory_path() / "colorscan_huge.ply").string();
+  const auto path = (std::filesystem::temp_directory_path() / ("colorscan_huge_" + std::to_string(::getpid()) + ".ply")).string();
   {
     std::ofstream out(path);
     out << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -104,7 +105,7 @@ TEST(Speckle, ScannedPointsStayWithinTheSpeckleLimit) {
 }
 
 TEST(Speckle, GroundTruthRecordsTheLimit) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "colorscan_speckle_truth").string();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("colorscan_speckle_truth_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   SimRigConfig rig = DefaultSimRig();
