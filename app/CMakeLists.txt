@@ -2,6 +2,8 @@
 colorscan_library(colorscan_app
   project/project.cc
   scan/scan_session.cc
+  capture/capture_session.cc
+  rigcheck/rig_check.cc
   demo/demo.cc
   evaluation/ground_truth.cc)
 target_link_libraries(colorscan_app PUBLIC colorscan_hardware colorscan_core PRIVATE nlohmann_json::nlohmann_json)

@@ -8,6 +8,8 @@ colorscan_library(colorscan_core
   evaluation/mesh_distance.cc
   frame/organized_frame.cc
   image/bayer.cc
+  image/bayer_layout.cc
+  image/image_file.cc
   io/atomic_file.cc
   io/json_fields.cc
   io/mesh_file.cc

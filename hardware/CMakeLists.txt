@@ -1,5 +1,9 @@
 # hardware: device interfaces and backends. Links core (and device libraries); never Qt.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Real devices: Aravis (GigE Vision / USB3 Vision cameras) and libgpiod 1.6 (GPIO lines).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
+pkg_check_modules(GPIOD REQUIRED IMPORTED_TARGET libgpiod)
 
 # The default simulated rig, compiled in from its documented JSON.
 set(SIM_DEFAULT_RIG_INC ${CMAKE_CURRENT_BINARY_DIR}/generated/sim_default_rig.inc)
@@ -12,6 +16,18 @@ add_custom_command(
 
 colorscan_library(colorscan_hardware
   rig.cc
+  rig_config.cc
+  rig_builder.cc
+  aravis/aravis_camera.cc
+  aravis/aravis_discovery.cc
+  aravis/fake_gv_camera.cc
+  gpio/gpio_filter.cc
+  gpio/gpio_laser.cc
+  gpio/gpio_stepper.cc
+  gpio/libgpiod_lines.cc
+  gpio/stepper_ramp.cc
+  safety/alignment_mode.cc
+  safety/laser_watchdog.cc
   sim/builtin_objects.cc
   sim/ray_scene.cc
   sim/sim_devices.cc
@@ -23,3 +39,11 @@ target_include_directories(colorscan_hardware PRIVATE ${CMAKE_CURRENT_BINARY_DIR
 target_link_libraries(colorscan_hardware
   PUBLIC colorscan_core
   PRIVATE embree OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+# Aravis and libgpiod stay private: their headers are included only from .cc files.
+target_link_libraries(colorscan_hardware PRIVATE PkgConfig::ARAVIS PkgConfig::GPIOD)
+
+# A GigE Vision camera on loopback (libaravis's fake camera), for trying and testing the rig.
+add_executable(colorscan-fake-camera aravis/fake_camera_main.cc)
+target_link_libraries(colorscan-fake-camera PRIVATE colorscan_hardware)
+colorscan_warnings(colorscan-fake-camera)
+install(TARGETS colorscan-fake-camera RUNTIME DESTINATION bin)

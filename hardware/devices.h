@@ -8,9 +8,24 @@
 #include <cstdint>
 #include <string>
 
+#include "core/common/errors.h"
 #include "core/image/image.h"
 
 namespace colorscan::hw {
+
+// A camera fault the scan can act on: no picture within the timeout, or a picture that arrived
+// incomplete (dropped packets). Retrying the step may fix it.
+class CameraTimeoutError : public core::RuntimeError {
+ public:
+  using core::RuntimeError::RuntimeError;
+};
+
+// The camera stopped answering its control channel (cable pulled, camera power lost). The scan
+// must stop or reconnect; retrying the step does not help.
+class CameraLostError : public core::RuntimeError {
+ public:
+  using core::RuntimeError::RuntimeError;
+};
 
 struct Picture {
   core::Image8 image;

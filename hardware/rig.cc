@@ -1,9 +1,13 @@
 #include "hardware/rig.h"
 
 #include <filesystem>
+#include <iostream>
+#include <string>
 
 #include "core/common/errors.h"
 #include "core/io/atomic_file.h"
+#include "hardware/gpio/libgpiod_lines.h"
+#include "hardware/rig_config.h"
 #include "hardware/sim/builtin_objects.h"
 #include "hardware/sim/sim_devices.h"
 #include "hardware/sim/sim_world.h"
@@ -27,15 +31,38 @@ Rig MakeSimRig(sim::SimRigConfig config, const RigOptions& options) {
   return rig;
 }
 
+// Without a turntable the operator turns the object between frames.
+void AskOperator(int frame_index) {
+  if (frame_index == 0) return;  // the object is already in place for the first frame
+  std::cerr << "\nPlace the object for frame " << frame_index + 1 << ", then press Enter: " << std::flush;
+  std::string line;
+  std::getline(std::cin, line);
+}
+
+Rig MakeCameraRig(const std::string& device) {
+  aravis::AravisCameraOptions options;
+  options.device = device;
+  Rig rig;
+  rig.name = "aravis:" + device;
+  rig.camera = std::make_unique<aravis::AravisCamera>(options);
+  return rig;
+}
+
 }  // namespace
 
 Rig OpenRig(const std::string& rig_spec, const RigOptions& options) {
   if (rig_spec == "sim" || rig_spec.rfind("sim:", 0) == 0) return MakeSimRig(sim::SimRigByName(rig_spec), options);
-  if (rig_spec.rfind("aravis:", 0) == 0)
-    throw core::InputError("--rig " + rig_spec + ": the Aravis camera backend is not part of this build yet");
+  if (rig_spec.rfind("aravis:", 0) == 0) {
+    if (rig_spec.size() == 7) throw core::InputError("--rig aravis:: expected aravis:ID_OR_ADDRESS");
+    return MakeCameraRig(rig_spec.substr(7));
+  }
   if (std::filesystem::path(rig_spec).extension() != ".json")
     throw core::InputError("--rig " + rig_spec + ": expected sim, sim:ideal, aravis:ID or a rig file ending in .json");
   const std::string text = core::ReadWholeFile(rig_spec);
+  if (NamesRealDevices(text, rig_spec)) {
+    const HardwareRigConfig config = ParseHardwareRig(text, rig_spec);
+    return BuildHardwareRig(config, *gpio::MakeLibgpiodProvider(), gpio::SystemClock(), AskOperator);
+  }
   return MakeSimRig(sim::ParseSimRig(text, rig_spec), options);
 }
 

@@ -2,6 +2,8 @@
 // A rig: the devices of one scanner and the sweep they make. OpenRig() builds one from a
 // --rig argument (docs CLI.md): "sim", "sim:ideal" or a rig JSON file.
 
+#include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,6 +31,12 @@ struct Rig {
   std::unique_ptr<Stepper> laser_stepper;
   std::unique_ptr<ObjectPositioner> positioner;
   SweepPlan sweep;
+  // Real rigs (rig_config.h): how long a picture may take, how long the controlling thread may
+  // go without kicking the laser watchdog, and the interlock the watchdog watches (empty: none).
+  // A device a rig lacks (a camera-only rig for capture) is null.
+  std::chrono::milliseconds grab_timeout{2000};
+  std::chrono::milliseconds watchdog_timeout{2000};
+  std::function<bool()> interlock_closed;
   // Set for simulated rigs only: the world behind the devices, for ground truth. Processing
   // code never reads it.
   std::shared_ptr<sim::SimWorld> simulation;
@@ -39,6 +47,8 @@ struct RigOptions {
   unsigned seed = 1;        // sim only: noise and object placement
 };
 
+// Also "aravis:ID_OR_ADDRESS": a rig of that one camera (software trigger, BayerRG8) and no
+// other device, and rig files naming real backends (rig_config.h), opened through libgpiod.
 // Throws core::InputError naming the bad argument, file or field.
 Rig OpenRig(const std::string& rig_spec, const RigOptions& options = {});
 

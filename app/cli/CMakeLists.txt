@@ -2,6 +2,9 @@ find_package(CLI11 REQUIRED)
 add_executable(colorscan-cli
   main.cc
   demo_command.cc
+  devices_command.cc
+  capture_command.cc
+  rig_check_command.cc
   info_command.cc
   scan_command.cc
   terminal_progress.cc)

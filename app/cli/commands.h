@@ -11,5 +11,8 @@ using Runner = std::function<int()>;
 void AddScanCommand(CLI::App& app, Runner& run);
 void AddInfoCommand(CLI::App& app, Runner& run);
 void AddDemoCommand(CLI::App& app, Runner& run);
+void AddDevicesCommand(CLI::App& app, Runner& run);
+void AddCaptureCommand(CLI::App& app, Runner& run);
+void AddRigCommand(CLI::App& app, Runner& run);  // rig check
 
 }  // namespace colorscan::app::cli

@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   app::cli::AddScanCommand(app, run);
   app::cli::AddInfoCommand(app, run);
   app::cli::AddDemoCommand(app, run);
+  app::cli::AddDevicesCommand(app, run);
+  app::cli::AddCaptureCommand(app, run);
+  app::cli::AddRigCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
 #include "core/io/ply.h"
+#include "hardware/safety/laser_watchdog.h"
 #include "hardware/sim/sim_world.h"
 
 namespace colorscan::app {
@@ -30,37 +32,79 @@ class LaserOffGuard {
   hw::Laser& laser_;
 };
 
-hw::Picture GrabLaserPicture(hw::Rig& rig, std::chrono::milliseconds timeout) {
+// A picture, taken again after a timeout or an incomplete picture (retry the step); a lost
+// camera or any other fault propagates at once.
+hw::Picture GrabWithRetries(hw::Rig& rig, const FrameScanOptions& options, hw::LaserWatchdog& watchdog) {
+  const auto timeout = std::max(options.grab_timeout, rig.grab_timeout);
+  for (int attempt = 0;; ++attempt) {
+    watchdog.Kick();
+    try {
+      return rig.camera->Grab(timeout);
+    } catch (const hw::CameraTimeoutError&) {
+      if (attempt >= options.grab_retries) throw;
+    }
+  }
+}
+
+hw::Picture GrabLaserPicture(hw::Rig& rig, const FrameScanOptions& options, hw::LaserWatchdog& watchdog) {
+  watchdog.Kick();
   rig.laser->SetOn(true);
   LaserOffGuard off(*rig.laser);
-  return rig.camera->Grab(timeout);
+  hw::Picture picture = GrabWithRetries(rig, options, watchdog);
+  // Tripped during the picture: it may have been taken with the laser off, and the controlling
+  // thread was not in control; the frame fails rather than use it.
+  if (watchdog.Tripped()) throw core::RuntimeError("laser watchdog: " + watchdog.Reason() + "; the laser is off");
+  return picture;
+}
+
+void RequireScanningDevices(const hw::Rig& rig) {
+  for (const auto& [present, name] : {std::pair{bool(rig.camera), "camera"}, std::pair{bool(rig.laser), "laser"},
+                                      std::pair{bool(rig.filter), "filter"}, std::pair{bool(rig.laser_stepper), "stepper"}})
+    if (!present)
+      throw core::InputError("rig " + rig.name + " has no " + name + ": a scan needs a camera, laser, filter and stepper");
+}
+
+// Waits with the laser off while a pause is requested; returns false when cancelled meanwhile.
+bool WaitWhilePaused(const FrameScanOptions& options, core::Progress& progress) {
+  if (!options.pause_requested) return true;
+  while (options.pause_requested->load()) {
+    if (progress.IsCancelRequested()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
 }
 
 }  // namespace
 
 core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibration, const FrameScanOptions& options,
                                core::Progress& progress, bool* cancelled) {
+  RequireScanningDevices(rig);
   LaserOffGuard off(*rig.laser);
+  hw::LaserWatchdog watchdog(*rig.laser, {rig.watchdog_timeout, rig.interlock_closed});
   *cancelled = false;
   core::FramePipeline pipeline(calibration, rig.sweep.first_step, rig.sweep.step_count, options.pipeline);
 
+  // The paper's first step: laser off, filter open, the color picture.
   rig.laser->SetOn(false);
   rig.filter->MoveTo(hw::Filter::Position::kOpen);
-  const hw::Picture color = rig.camera->Grab(options.grab_timeout);
+  const hw::Picture color = GrabWithRetries(rig, options, watchdog);
   pipeline.SetColorPicture(color.image, color.format);
 
   rig.filter->MoveTo(hw::Filter::Position::kClosed);
   const int stride = std::max(1, options.step_stride);
   const int total = (rig.sweep.step_count + stride - 1) / stride;
+  // The second step: filter closed, one laser picture per stepper step.
   for (int i = 0; i < total; ++i) {
-    if (progress.IsCancelRequested()) {
+    if (progress.IsCancelRequested() || !WaitWhilePaused(options, progress)) {
       *cancelled = true;
       break;
     }
     const int step = rig.sweep.first_step + i * stride;
+    watchdog.Kick();
     rig.laser_stepper->MoveTo(step);
-    const hw::Picture picture = GrabLaserPicture(rig, options.grab_timeout);
+    const hw::Picture picture = GrabLaserPicture(rig, options, watchdog);
     pipeline.AddLaserPicture(step, picture.image, picture.format);
+    if (options.on_step) options.on_step(pipeline.frame(), step);
     progress.Report("laser sweep", std::size_t(i + 1), std::size_t(total));
   }
   rig.filter->MoveTo(hw::Filter::Position::kOpen);
@@ -70,6 +114,8 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
 ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const std::string& rig_name,
                        const std::string& calibration_source, const ScanOptions& options, core::Progress& progress) {
   namespace fs = std::filesystem;
+  RequireScanningDevices(rig);  // before anything is written
+  if (!rig.positioner) throw core::InputError("rig " + rig.name + " has no object positioner");
   const std::string& dir = options.project_dir;
   fs::create_directories(dir + "/frames");
   core::WriteCalibration(dir + "/calibration.json", calibration);

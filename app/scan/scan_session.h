@@ -4,7 +4,9 @@
 // laser picture per step of the sweep (filter closed), each turned into points at once.
 // The laser is on only while a laser picture is being taken, on every path out.
 
+#include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "app/project/project.h"
@@ -19,11 +21,21 @@ namespace colorscan::app {
 struct FrameScanOptions {
   core::FramePipelineOptions pipeline;
   int step_stride = 1;  // 1: every step of the sweep; 2: every other (a quicker, coarser frame)
-  std::chrono::milliseconds grab_timeout{2000};
+  std::chrono::milliseconds grab_timeout{2000};  // the rig's grab_timeout is used when longer
+  // A picture that times out or arrives incomplete (hw::CameraTimeoutError) is taken again this
+  // many times before the frame fails; a lost camera (hw::CameraLostError) fails at once.
+  int grab_retries = 2;
+  // Pause and resume between steps (the laser is off while paused); cancel stays with Progress.
+  std::shared_ptr<std::atomic<bool>> pause_requested;
+  // Called after each laser step with the frame so far, so a 3D view can grow live.
+  std::function<void(const core::OrganizedFrame& frame_so_far, int step)> on_step;
 };
 
 // Scans the frame the object is placed for now. Returns the organized frame; when cancelled,
-// returns what it has with `*cancelled` set.
+// returns what it has with `*cancelled` set. The laser is on only around a laser picture; a
+// hw::LaserWatchdog (the rig's watchdog_timeout, and its interlock) turns it off if this thread
+// stalls, and the frame then fails with core::RuntimeError. A rig without a camera, laser,
+// filter or stepper is a core::InputError.
 core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibration, const FrameScanOptions& options,
                                core::Progress& progress, bool* cancelled);
 

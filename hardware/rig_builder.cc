@@ -1,0 +1,67 @@
+#include "core/common/errors.h"
+#include "hardware/gpio/gpio_filter.h"
+#include "hardware/gpio/gpio_laser.h"
+#include "hardware/rig_config.h"
+
+namespace colorscan::hw {
+namespace {
+
+// Between frames on a rig without a turntable: the operator turns the object.
+class OperatorPositioner final : public ObjectPositioner {
+ public:
+  explicit OperatorPositioner(std::function<void(int)> wait) : wait_(std::move(wait)) {}
+  void PlaceForFrame(int frame_index) override {
+    if (wait_) wait_(frame_index);
+  }
+
+ private:
+  std::function<void(int)> wait_;
+};
+
+class TurntablePositioner final : public ObjectPositioner {
+ public:
+  TurntablePositioner(std::unique_ptr<gpio::GpioStepper> stepper, int steps_per_frame)
+      : stepper_(std::move(stepper)), steps_per_frame_(steps_per_frame) {}
+  void PlaceForFrame(int frame_index) override { stepper_->MoveTo(frame_index * steps_per_frame_); }
+
+ private:
+  std::unique_ptr<gpio::GpioStepper> stepper_;
+  int steps_per_frame_;
+};
+
+}  // namespace
+
+Rig BuildHardwareRig(const HardwareRigConfig& config, gpio::LineProvider& lines, std::shared_ptr<gpio::Clock> clock,
+                     std::function<void(int)> wait_for_operator) {
+  Rig rig;
+  rig.name = config.name;
+  rig.grab_timeout = config.grab_timeout;
+  rig.watchdog_timeout = config.watchdog_timeout;
+  // The laser first, so its line is driven off before anything else moves.
+  if (config.laser_enable) {
+    auto laser = std::make_unique<gpio::GpioLaser>(gpio::GpioLaserOptions{*config.laser_enable, config.laser_interlock},
+                                                   lines);
+    gpio::GpioLaser* raw = laser.get();
+    rig.interlock_closed = [raw] { return raw->InterlockClosed(); };
+    rig.laser = std::move(laser);
+  }
+  if (config.stepper) rig.laser_stepper = std::make_unique<gpio::GpioStepper>(*config.stepper, lines, clock);
+  rig.sweep = config.sweep;
+  if (config.filter) {
+    const FilterConfig& fc = *config.filter;
+    if (fc.mode == FilterConfig::Mode::kActuator)
+      rig.filter = std::make_unique<gpio::ActuatorFilter>(fc.line, fc.settle_ms, lines, clock);
+    else
+      rig.filter = std::make_unique<gpio::StepperFilter>(std::make_unique<gpio::GpioStepper>(fc.stepper, lines, clock),
+                                                         fc.open_step, fc.closed_step);
+  }
+  if (config.turntable)
+    rig.positioner = std::make_unique<TurntablePositioner>(
+        std::make_unique<gpio::GpioStepper>(config.turntable->stepper, lines, clock), config.turntable->steps_per_frame);
+  else
+    rig.positioner = std::make_unique<OperatorPositioner>(std::move(wait_for_operator));
+  if (config.camera) rig.camera = std::make_unique<aravis::AravisCamera>(*config.camera);
+  return rig;
+}
+
+}  // namespace colorscan::hw
