@@ -17,9 +17,10 @@ struct RampOptions {
   void Validate(const std::string& prefix) const;  // names the bad field
 };
 
-// The interval before each of `steps` step pulses, in microseconds. With constant acceleration
-// a the rate after i steps is sqrt(v0^2 + 2 a i) (v^2 = v0^2 + 2 a s), capped at the maximum
-// rate, and the deceleration mirrors the acceleration from the end of the move.
+// The time from each of `steps` step pulses to the next (the last: to the end of the move), in
+// microseconds. With constant acceleration a the rate after i steps is sqrt(v0^2 + 2 a i)
+// (v^2 = v0^2 + 2 a s), capped at the maximum rate, and the deceleration mirrors the
+// acceleration from the end of the move.
 std::vector<std::int64_t> StepIntervalsUs(int steps, const RampOptions& ramp);
 
 }  // namespace colorscan::hw::gpio

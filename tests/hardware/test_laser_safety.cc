@@ -1,0 +1,359 @@
+// Laser safety (docs ARCHITECTURE.md): the laser is on only while a laser picture is being
+// taken, on every path out of a scan: normal end, a camera timeout (retried), a lost camera,
+// a stepper fault, cancel, pause, a stalled controlling thread (the watchdog) and an interlock
+// that opens. And the alignment mode's confirmation and timeout. Runs the scan sequence on
+// the simulated rig with observing wrappers around its devices.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <functional>
+#include <thread>
+
+#include "app/scan/scan_session.h"
+#include "core/common/errors.h"
+#include "hardware/rig.h"
+#include "hardware/safety/alignment_mode.h"
+#include "hardware/safety/laser_watchdog.h"
+#include "hardware/sim/sim_world.h"
+
+namespace colorscan::hw {
+namespace {
+
+using namespace std::chrono_literals;
+
+// What the camera saw at each grab: the laser and the filter at that moment.
+struct GrabRecord {
+  bool laser_on;
+  bool filter_closed;
+};
+
+// A camera that forwards to the simulated one, records the device state at each grab and
+// can fail or stall on chosen grabs.
+class ObservedCamera final : public Camera {
+ public:
+  ObservedCamera(Camera& inner, Laser& laser, Filter& filter) : inner_(inner), laser_(laser), filter_(filter) {}
+  std::string Id() const override { return inner_.Id(); }
+  int WidthPx() const override { return inner_.WidthPx(); }
+  int HeightPx() const override { return inner_.HeightPx(); }
+  double ExposureUs() const override { return inner_.ExposureUs(); }
+  void SetExposureUs(double us) override { inner_.SetExposureUs(us); }
+  Picture Grab(std::chrono::milliseconds timeout) override {
+    const int index = grabs_++;
+    records.push_back({laser_.IsOn(), filter_.CurrentPosition() == Filter::Position::kClosed});
+    if (fault) fault(index);
+    return inner_.Grab(timeout);
+  }
+  std::function<void(int grab_index)> fault;  // may throw or sleep
+  std::vector<GrabRecord> records;
+
+ private:
+  Camera& inner_;
+  Laser& laser_;
+  Filter& filter_;
+  int grabs_ = 0;
+};
+
+class ObservedStepper final : public Stepper {
+ public:
+  ObservedStepper(Stepper& inner, Laser& laser) : inner_(inner), laser_(laser) {}
+  void MoveTo(int step) override {
+    laser_on_while_moving += laser_.IsOn();
+    if (fault_at_move >= 0 && moves_++ == fault_at_move) throw core::RuntimeError("stepper: driver fault (test)");
+    inner_.MoveTo(step);
+  }
+  int CurrentStep() const override { return inner_.CurrentStep(); }
+  int laser_on_while_moving = 0;
+  int fault_at_move = -1;
+
+ private:
+  Stepper& inner_;
+  Laser& laser_;
+  int moves_ = 0;
+};
+
+// Non-owning forwarders, so each test builds its own rig around one simulated world.
+class LaserRef final : public Laser {
+ public:
+  explicit LaserRef(Laser& l) : l_(l) {}
+  void SetOn(bool on) override { l_.SetOn(on); }
+  bool IsOn() const override { return l_.IsOn(); }
+
+ private:
+  Laser& l_;
+};
+class FilterRef final : public Filter {
+ public:
+  explicit FilterRef(Filter& f) : f_(f) {}
+  void MoveTo(Position p) override { f_.MoveTo(p); }
+  Position CurrentPosition() const override { return f_.CurrentPosition(); }
+
+ private:
+  Filter& f_;
+};
+
+class CancelAfter final : public core::Progress {
+ public:
+  explicit CancelAfter(std::size_t steps) : steps_(steps) {}
+  void Report(const std::string& stage, std::size_t done, std::size_t) override {
+    if (stage == "laser sweep" && done >= steps_) RequestCancel();
+  }
+
+ private:
+  std::size_t steps_;
+};
+
+class LaserSafety : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sim_ = new Rig(OpenRig("sim"));
+    sim_->positioner->PlaceForFrame(0);
+  }
+  static void TearDownTestSuite() { delete sim_; }
+
+  void SetUp() override {
+    sim_->laser->SetOn(false);
+    rig_.name = "observed-sim";
+    rig_.laser = std::make_unique<LaserRef>(*sim_->laser);
+    rig_.filter = std::make_unique<FilterRef>(*sim_->filter);
+    auto camera = std::make_unique<ObservedCamera>(*sim_->camera, *sim_->laser, *sim_->filter);
+    camera_ = camera.get();
+    rig_.camera = std::move(camera);
+    auto stepper = std::make_unique<ObservedStepper>(*sim_->laser_stepper, *sim_->laser);
+    stepper_ = stepper.get();
+    rig_.laser_stepper = std::move(stepper);
+    rig_.sweep = sim_->sweep;
+    options_.step_stride = 39;  // 10 laser pictures: the paths, not the points, are under test
+    options_.grab_timeout = 1000ms;
+  }
+
+  core::OrganizedFrame Scan(core::Progress& progress, bool* cancelled) {
+    return app::ScanFrame(rig_, sim_->simulation->true_calibration(), options_, progress, cancelled);
+  }
+  int LaserPictures() const {
+    int n = 0;
+    for (const auto& r : camera_->records) n += r.filter_closed;
+    return n;
+  }
+
+  static Rig* sim_;
+  Rig rig_;
+  ObservedCamera* camera_ = nullptr;
+  ObservedStepper* stepper_ = nullptr;
+  app::FrameScanOptions options_;
+};
+
+Rig* LaserSafety::sim_ = nullptr;
+
+TEST_F(LaserSafety, TheLaserIsOnOnlyForLaserPictures) {
+  core::SilentProgress progress;
+  bool cancelled = true;
+  const core::OrganizedFrame frame = Scan(progress, &cancelled);
+  EXPECT_FALSE(cancelled);
+  ASSERT_EQ(camera_->records.size(), 11u);  // one color picture, ten laser pictures
+  EXPECT_FALSE(camera_->records[0].laser_on);
+  EXPECT_FALSE(camera_->records[0].filter_closed);
+  for (std::size_t i = 1; i < camera_->records.size(); ++i) {
+    EXPECT_TRUE(camera_->records[i].laser_on) << i;
+    EXPECT_TRUE(camera_->records[i].filter_closed) << i;
+  }
+  EXPECT_EQ(stepper_->laser_on_while_moving, 0);
+  EXPECT_FALSE(rig_.laser->IsOn());
+  EXPECT_GT(frame.ToPointCloud().size(), 1000u);
+}
+
+TEST_F(LaserSafety, ACameraTimeoutIsRetriedAndTheFrameCompletes) {
+  camera_->fault = [](int grab) {
+    if (grab == 3) throw CameraTimeoutError("camera: no picture within 1000 ms (test)");
+  };
+  core::SilentProgress progress;
+  bool cancelled = true;
+  Scan(progress, &cancelled);
+  EXPECT_FALSE(cancelled);
+  EXPECT_EQ(camera_->records.size(), 12u);  // the failed grab was taken again
+  EXPECT_EQ(LaserPictures(), 11);
+  EXPECT_FALSE(rig_.laser->IsOn());
+}
+
+TEST_F(LaserSafety, PersistentTimeoutsFailTheFrameWithTheLaserOff) {
+  camera_->fault = [](int grab) {
+    if (grab >= 3) throw CameraTimeoutError("camera: no picture within 1000 ms (test)");
+  };
+  core::SilentProgress progress;
+  bool cancelled = false;
+  EXPECT_THROW(Scan(progress, &cancelled), CameraTimeoutError);
+  EXPECT_EQ(camera_->records.size(), 3u + 1u + std::size_t(options_.grab_retries));
+  EXPECT_FALSE(rig_.laser->IsOn());
+}
+
+TEST_F(LaserSafety, ALostCameraIsNotRetriedAndTheLaserIsOff) {
+  camera_->fault = [](int grab) {
+    if (grab == 4) throw CameraLostError("camera: control of the camera was lost (test)");
+  };
+  core::SilentProgress progress;
+  bool cancelled = false;
+  EXPECT_THROW(Scan(progress, &cancelled), CameraLostError);
+  EXPECT_EQ(camera_->records.size(), 5u);
+  EXPECT_TRUE(camera_->records.back().laser_on);  // it failed during a laser picture...
+  EXPECT_FALSE(rig_.laser->IsOn());               // ...and the laser went off on the way out
+}
+
+TEST_F(LaserSafety, AStepperFaultLeavesTheLaserOff) {
+  stepper_->fault_at_move = 5;
+  core::SilentProgress progress;
+  bool cancelled = false;
+  EXPECT_THROW(Scan(progress, &cancelled), core::RuntimeError);
+  EXPECT_FALSE(rig_.laser->IsOn());
+  EXPECT_EQ(stepper_->laser_on_while_moving, 0);
+}
+
+TEST_F(LaserSafety, CancelStopsBetweenStepsWithTheLaserOff) {
+  CancelAfter progress(3);
+  bool cancelled = false;
+  Scan(progress, &cancelled);
+  EXPECT_TRUE(cancelled);
+  EXPECT_EQ(LaserPictures(), 3);
+  EXPECT_FALSE(rig_.laser->IsOn());
+}
+
+TEST_F(LaserSafety, PauseHoldsBetweenStepsWithTheLaserOffThenResumes) {
+  options_.pause_requested = std::make_shared<std::atomic<bool>>(false);
+  std::atomic<int> laser_on_samples{0}, samples{0};
+  std::thread resumer;
+  options_.on_step = [&](const core::OrganizedFrame&, int) {
+    if (resumer.joinable()) return;
+    options_.pause_requested->store(true);
+    resumer = std::thread([&] {
+      for (int i = 0; i < 20; ++i) {  // 200 ms paused, sampling the laser
+        laser_on_samples += rig_.laser->IsOn();
+        ++samples;
+        std::this_thread::sleep_for(10ms);
+      }
+      options_.pause_requested->store(false);
+    });
+  };
+  core::SilentProgress progress;
+  bool cancelled = true;
+  Scan(progress, &cancelled);
+  resumer.join();
+  EXPECT_FALSE(cancelled);
+  EXPECT_EQ(LaserPictures(), 10);
+  EXPECT_EQ(samples.load(), 20);
+  EXPECT_EQ(laser_on_samples.load(), 0);
+}
+
+TEST_F(LaserSafety, TheWatchdogTurnsTheLaserOffWhenTheControllingThreadStalls) {
+  rig_.watchdog_timeout = 100ms;
+  bool laser_on_at_end_of_stall = true;
+  camera_->fault = [&](int grab) {
+    if (grab != 4) return;
+    std::this_thread::sleep_for(600ms);  // a hang inside the camera driver, laser on
+    laser_on_at_end_of_stall = rig_.laser->IsOn();
+  };
+  core::SilentProgress progress;
+  bool cancelled = false;
+  try {
+    Scan(progress, &cancelled);
+    FAIL() << "the frame completed after the watchdog tripped";
+  } catch (const core::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("watchdog"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(laser_on_at_end_of_stall);  // off while the thread was still stuck
+  EXPECT_FALSE(rig_.laser->IsOn());
+}
+
+TEST_F(LaserSafety, AnInterlockThatOpensDuringAPictureTurnsTheLaserOff) {
+  rig_.watchdog_timeout = 200ms;
+  std::atomic<bool> closed{true};
+  rig_.interlock_closed = [&] { return closed.load(); };
+  bool laser_on_after_opening = true;
+  camera_->fault = [&](int grab) {
+    if (grab != 3) return;
+    closed = false;  // the lid is lifted during a laser picture
+    std::this_thread::sleep_for(150ms);
+    laser_on_after_opening = rig_.laser->IsOn();
+  };
+  core::SilentProgress progress;
+  bool cancelled = false;
+  EXPECT_THROW(Scan(progress, &cancelled), core::RuntimeError);
+  EXPECT_FALSE(laser_on_after_opening);
+  EXPECT_FALSE(rig_.laser->IsOn());
+}
+
+TEST_F(LaserSafety, AScanNeedsEveryDevice) {
+  rig_.filter.reset();
+  core::SilentProgress progress;
+  bool cancelled = false;
+  EXPECT_THROW(Scan(progress, &cancelled), core::InputError);
+  EXPECT_TRUE(camera_->records.empty());
+}
+
+class PlainLaser final : public Laser {
+ public:
+  void SetOn(bool on) override { on_ = on; }
+  bool IsOn() const override { return on_; }
+
+ private:
+  std::atomic<bool> on_{false};
+};
+
+TEST(LaserWatchdog, StaysQuietWhileKickedAndTripsWhenNot) {
+  PlainLaser laser;
+  LaserWatchdog watchdog(laser, {100ms, {}});
+  laser.SetOn(true);
+  for (int i = 0; i < 10; ++i) {  // 300 ms of regular kicks
+    watchdog.Kick();
+    std::this_thread::sleep_for(30ms);
+  }
+  EXPECT_TRUE(laser.IsOn());
+  EXPECT_FALSE(watchdog.Tripped());
+  const auto start = std::chrono::steady_clock::now();
+  while (laser.IsOn() && std::chrono::steady_clock::now() - start < 2s) std::this_thread::sleep_for(5ms);
+  const auto off_after = std::chrono::steady_clock::now() - start;
+  EXPECT_FALSE(laser.IsOn());
+  EXPECT_TRUE(watchdog.Tripped());
+  EXPECT_LE(off_after, 200ms);  // 1.25 timeouts plus scheduling slack
+}
+
+TEST(AlignmentMode, RefusesWithoutConfirmationAndLeavesTheLaserOff) {
+  PlainLaser laser;
+  core::SilentProgress progress;
+  EXPECT_THROW(RunAlignmentMode(laser, {false, 100ms}, progress), core::InputError);
+  EXPECT_FALSE(laser.IsOn());
+}
+
+TEST(AlignmentMode, EndsByItselfAfterItsTimeoutWithTheLaserOff) {
+  PlainLaser laser;
+  class Watch final : public core::Progress {
+   public:
+    explicit Watch(const Laser& l) : l_(l) {}
+    void Report(const std::string& stage, std::size_t, std::size_t) override {
+      on_reports += l_.IsOn() && stage == "ALIGNMENT: LASER ON";
+    }
+    int on_reports = 0;
+
+   private:
+    const Laser& l_;
+  } progress(laser);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(RunAlignmentMode(laser, {true, 150ms}, progress), AlignmentEnd::kTimeout);
+  const auto took = std::chrono::steady_clock::now() - start;
+  EXPECT_GE(took, 150ms);
+  EXPECT_LT(took, 1s);
+  EXPECT_GT(progress.on_reports, 0);  // it showed that the laser was on
+  EXPECT_FALSE(laser.IsOn());
+}
+
+TEST(AlignmentMode, CancelEndsItEarlyWithTheLaserOff) {
+  PlainLaser laser;
+  CancelAfter never(1000000);
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(50ms);
+    never.RequestCancel();
+  });
+  EXPECT_EQ(RunAlignmentMode(laser, {true, 10s}, never), AlignmentEnd::kCancelled);
+  canceller.join();
+  EXPECT_FALSE(laser.IsOn());
+}
+
+}  // namespace
+}  // namespace colorscan::hw
