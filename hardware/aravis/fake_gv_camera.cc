@@ -28,21 +28,26 @@ bool GvcpPortFree(const std::string& address) {
   return free;
 }
 
+int BytesPerPixel(ArvPixelFormat format) { return format == ARV_PIXEL_FORMAT_RGB_8_PACKED ? 3 : 1; }
+
 extern "C" void FillFromSource(ArvBuffer* buffer, void* data, guint32 exposure_us, guint32, ArvPixelFormat format) {
   const auto& source = *static_cast<const PictureSource*>(data);
   const int width = int(arv_buffer_get_image_width(buffer));
   const int height = int(arv_buffer_get_image_height(buffer));
-  size_t size = 0;
-  auto* bytes = static_cast<std::uint8_t*>(const_cast<void*>(arv_buffer_get_data(buffer, &size)));
-  const std::string format_name = format == ARV_PIXEL_FORMAT_BAYER_RG_8 ? "BayerRG8"
+  // arv_buffer_get_data reports the received size (0 while the fake fills the buffer), not the
+  // allocated one; the fake allocates width x height x bytes per pixel and sends all of it.
+  auto* bytes = static_cast<std::uint8_t*>(const_cast<void*>(arv_buffer_get_data(buffer, nullptr)));
+  if (!bytes) return;
+  const std::size_t size = std::size_t(width) * height * BytesPerPixel(format);
+  const std::string format_name = format == ARV_PIXEL_FORMAT_BAYER_RG_8    ? "BayerRG8"
                                   : format == ARV_PIXEL_FORMAT_RGB_8_PACKED ? "RGB8"
-                                  : format == ARV_PIXEL_FORMAT_MONO_8 ? "Mono8"
-                                                                       : "other";
+                                  : format == ARV_PIXEL_FORMAT_MONO_8       ? "Mono8"
+                                                                            : "other";
   core::Image8 picture;
   try {
     picture = source(width, height, format_name, double(exposure_us));
   } catch (...) {
-    // An exception must not cross into Aravis's C thread; an empty picture is sent instead.
+    // An exception must not cross into Aravis's C thread; a black picture is sent instead.
   }
   const std::size_t n = std::min(size, picture.pixels.size());
   std::memcpy(bytes, picture.pixels.data(), n);

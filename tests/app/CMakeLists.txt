@@ -9,3 +9,8 @@ colorscan_test(test_cli
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_cli colorscan-cli)
+
+# A whole scan whose pictures travel from the simulated rig through a GigE Vision camera on
+# loopback (libaravis's fake-camera API) and the real Aravis backend. Port 3956: never parallel.
+colorscan_test(test_aravis_scan SOURCES test_aravis_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+set_tests_properties(test_aravis_scan PROPERTIES RESOURCE_LOCK gige_vision_port_3956 TIMEOUT 300)
