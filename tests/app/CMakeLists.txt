@@ -14,3 +14,12 @@ add_dependencies(test_cli colorscan-cli)
 # loopback (libaravis's fake-camera API) and the real Aravis backend. Port 3956: never parallel.
 colorscan_test(test_aravis_scan SOURCES test_aravis_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 set_tests_properties(test_aravis_scan PROPERTIES RESOURCE_LOCK gige_vision_port_3956 TIMEOUT 300)
+
+# The hardware commands (devices, capture, rig check) with a GigE Vision camera on loopback,
+# and the signal path of a scan. Port 3956: never parallel with the other camera tests.
+colorscan_test(test_cli_hardware SOURCES test_cli_hardware.cc LIBS colorscan_core LABELS cli ONE_PROCESS)
+target_compile_definitions(test_cli_hardware PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>"
+                           COLORSCAN_FAKE_CAMERA="$<TARGET_FILE:colorscan-fake-camera>"
+                           COLORSCAN_RESOURCE_DIR="${COLORSCAN_RESOURCE_DIR}")
+add_dependencies(test_cli_hardware colorscan-cli colorscan-fake-camera)
+set_tests_properties(test_cli_hardware PROPERTIES RESOURCE_LOCK gige_vision_port_3956 TIMEOUT 300)
