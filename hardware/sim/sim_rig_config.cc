@@ -54,7 +54,8 @@ void CheckBackend(const JsonFields& f, const Json& section, const std::string& p
   if (!section.contains("backend")) return;
   const std::string backend = f.String(section["backend"], path + ".backend");
   if (backend != "sim")
-    f.Fail(path + ".backend", "\"sim\" (this colorscan build has only the simulated backend; got \"" + backend + "\")");
+    f.Fail(path + ".backend", "\"sim\" in a simulated rig (got \"" + backend +
+                                  "\"; a rig of real devices names aravis or gpio for every device, docs/hardware.md)");
 }
 
 void ParseCamera(const JsonFields& f, const Json& s, SimCameraConfig& c) {
