@@ -203,10 +203,17 @@ HardwareRigConfig ParseHardwareRig(const std::string& text, const std::string& s
     t.steps_per_frame = f.Integer(f.Get(s, "steps_per_frame", "turntable"), "turntable.steps_per_frame", 1, 10000000);
     rig.turntable = t;
   }
+  // The watchdog must outlast the longest legitimate wait with the laser on, one grab.
+  rig.watchdog_timeout = rig.grab_timeout + std::chrono::milliseconds(1000);
   if (root.contains("safety")) {
     const Json& s = root["safety"];
     CheckKnownKeys(f, s, "safety", {"watchdog_ms", "comment"});
-    rig.watchdog_timeout = std::chrono::milliseconds(IntegerOr(f, s, "safety", "watchdog_ms", 2000, 100, 60000));
+    if (s.contains("watchdog_ms")) {
+      rig.watchdog_timeout = std::chrono::milliseconds(f.Integer(s["watchdog_ms"], "safety.watchdog_ms", 100, 600000));
+      if (rig.watchdog_timeout <= rig.grab_timeout)
+        f.Fail("safety.watchdog_ms", "longer than camera.grab_timeout_ms (" + std::to_string(rig.grab_timeout.count()) +
+                                         "), or a slow picture would trip the watchdog");
+    }
   }
   const bool scans = rig.laser_enable || rig.stepper || rig.filter;
   if (scans && !(rig.laser_enable && rig.stepper && rig.filter && rig.camera))

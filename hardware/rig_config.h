@@ -37,7 +37,7 @@ struct HardwareRigConfig {
   SweepPlan sweep;
   std::optional<FilterConfig> filter;
   std::optional<TurntableConfig> turntable;  // absent: the operator turns the object
-  std::chrono::milliseconds watchdog_timeout{2000};
+  std::chrono::milliseconds watchdog_timeout{3000};  // default: grab_timeout + 1 s; must exceed it
 };
 
 // True when the rig JSON names a backend other than "sim" for some device.

@@ -57,6 +57,14 @@ hw::Picture GrabLaserPicture(hw::Rig& rig, const FrameScanOptions& options, hw::
   return picture;
 }
 
+// laser - dark, clamped at 0: what the laser alone added to each pixel.
+void SubtractDark(core::Image8& laser, const core::Image8& dark) {
+  if (dark.width != laser.width || dark.height != laser.height || dark.channels != laser.channels)
+    throw core::RuntimeError("camera: the dark picture's size differs from the laser picture's");
+  for (std::size_t i = 0; i < laser.pixels.size(); ++i)
+    laser.pixels[i] = laser.pixels[i] > dark.pixels[i] ? std::uint8_t(laser.pixels[i] - dark.pixels[i]) : 0;
+}
+
 void RequireScanningDevices(const hw::Rig& rig) {
   for (const auto& [present, name] : {std::pair{bool(rig.camera), "camera"}, std::pair{bool(rig.laser), "laser"},
                                       std::pair{bool(rig.filter), "filter"}, std::pair{bool(rig.laser_stepper), "stepper"}})
@@ -102,7 +110,8 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
     const int step = rig.sweep.first_step + i * stride;
     watchdog.Kick();
     rig.laser_stepper->MoveTo(step);
-    const hw::Picture picture = GrabLaserPicture(rig, options, watchdog);
+    hw::Picture picture = GrabLaserPicture(rig, options, watchdog);
+    if (options.dark_pictures) SubtractDark(picture.image, GrabWithRetries(rig, options, watchdog).image);
     pipeline.AddLaserPicture(step, picture.image, picture.format);
     if (options.on_step) options.on_step(pipeline.frame(), step);
     progress.Report("laser sweep", std::size_t(i + 1), std::size_t(total));

@@ -25,6 +25,9 @@ struct FrameScanOptions {
   // A picture that times out or arrives incomplete (hw::CameraTimeoutError) is taken again this
   // many times before the frame fails; a lost camera (hw::CameraLostError) fails at once.
   int grab_retries = 2;
+  // After each laser picture, a dark one (laser off, filter still closed) subtracted from it:
+  // ambient light that passes the filter is removed, at twice the pictures per step.
+  bool dark_pictures = false;
   // Pause and resume between steps (the laser is off while paused); cancel stays with Progress.
   std::shared_ptr<std::atomic<bool>> pause_requested;
   // Called after each laser step with the frame so far, so a 3D view can grow live.

@@ -70,6 +70,7 @@ FakeGvCamera::FakeGvCamera(FakeGvCameraOptions options)
     if (h_->camera) g_object_unref(h_->camera);
     throw core::RuntimeError("fake camera: cannot serve on " + options_.address);
   }
+  if (options_.lost_packet_ratio > 0) g_object_set(h_->camera, "gvsp-lost-ratio", options_.lost_packet_ratio, nullptr);
   ArvFakeCamera* fake = arv_gv_fake_camera_get_fake_camera(h_->camera);
   arv_fake_camera_set_trigger_frequency(fake, options_.trigger_poll_hz);
   if (options_.source) arv_fake_camera_set_fill_pattern(fake, FillFromSource, &options_.source);

@@ -22,6 +22,7 @@ struct FakeGvCameraOptions {
   std::string serial = "COLORSCAN01";
   double trigger_poll_hz = 1000;  // how often the fake looks for a software trigger (Aravis: 25)
   PictureSource source;           // empty: Aravis's diagonal ramp
+  double lost_packet_ratio = 0;   // 0 to 1: stream packets the fake drops (it never resends)
 };
 
 class FakeGvCamera {

@@ -93,5 +93,35 @@ TEST(ScanThroughAravis, PointsLieOnTheTrueSurfaceAsCloselyAsADirectSimulatedScan
   EXPECT_FALSE(rig.laser->IsOn());
 }
 
+// Pictures that lose packets on the way (the fake drops a fifth of them and never resends) are
+// reported as retryable errors, promptly, and the camera keeps working.
+TEST(ScanThroughAravis, PicturesWithDroppedPacketsAreReportedAsIncomplete) {
+  hw::aravis::FakeGvCameraOptions fake;
+  fake.serial = "CSDROP01";
+  fake.lost_packet_ratio = 0.2;
+  hw::aravis::FakeGvCamera camera_server(fake);
+  hw::aravis::AravisCameraOptions options;
+  options.device = "127.0.0.1";
+  options.pixel_format = "Mono8";
+  options.width_px = 512;
+  options.height_px = 512;
+  options.packet_size_bytes = 1500;  // about 175 packets per picture: every one loses some
+  hw::aravis::AravisCamera camera(options);
+  int incomplete = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < 5; ++i) {
+    try {
+      camera.Grab(3000ms);
+    } catch (const hw::CameraTimeoutError& e) {
+      ++incomplete;
+      EXPECT_FALSE(camera.ControlLost()) << e.what();
+    }
+  }
+  EXPECT_EQ(incomplete, 5);
+  EXPECT_EQ(camera.stats().pictures, 0u);
+  EXPECT_GE(camera.stats().incomplete + camera.stats().timeouts, 5u);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 20s);
+}
+
 }  // namespace
 }  // namespace colorscan::app

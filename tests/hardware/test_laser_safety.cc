@@ -161,6 +161,20 @@ TEST_F(LaserSafety, TheLaserIsOnOnlyForLaserPictures) {
   EXPECT_GT(frame.ToPointCloud().size(), 1000u);
 }
 
+TEST_F(LaserSafety, DarkPicturesAreTakenWithTheLaserOffAndTheFilterClosed) {
+  options_.dark_pictures = true;
+  core::SilentProgress progress;
+  bool cancelled = true;
+  const core::OrganizedFrame frame = Scan(progress, &cancelled);
+  ASSERT_EQ(camera_->records.size(), 21u);  // color, then laser and dark per step
+  for (std::size_t i = 1; i < camera_->records.size(); ++i) {
+    EXPECT_TRUE(camera_->records[i].filter_closed) << i;
+    EXPECT_EQ(camera_->records[i].laser_on, i % 2 == 1) << i;
+  }
+  EXPECT_FALSE(rig_.laser->IsOn());
+  EXPECT_GT(frame.ToPointCloud().size(), 1000u);  // the laser line survives the subtraction
+}
+
 TEST_F(LaserSafety, ACameraTimeoutIsRetriedAndTheFrameCompletes) {
   camera_->fault = [](int grab) {
     if (grab == 3) throw CameraTimeoutError("camera: no picture within 1000 ms (test)");

@@ -45,7 +45,7 @@ TEST(RigConfig, TheShippedLabRigParses) {
   EXPECT_EQ(rig.stepper->microstep_lines.size(), 3u);
   EXPECT_EQ(rig.sweep.step_count, 390);
   EXPECT_EQ(rig.filter->settle_ms, 300);
-  EXPECT_EQ(rig.watchdog_timeout.count(), 2000);
+  EXPECT_EQ(rig.watchdog_timeout.count(), 3000);
 }
 
 TEST(RigConfig, TheSimulatedRigFilesAreNotRealRigs) {
@@ -65,6 +65,9 @@ TEST(RigConfig, ABadFieldIsNamed) {
   EXPECT_NE(ErrorOf(Replace(LabRig(), "\"step_count\": 390", "\"step_count\": 900")).find("stepper.step_count"),
             std::string::npos);
   EXPECT_NE(ErrorOf(Replace(LabRig(), "\"settle_ms\": 300", "\"settle_ms\": 300, \"sttle\": 1")).find("filter.sttle"),
+            std::string::npos);
+  // A watchdog shorter than a grab would turn the laser off during every slow picture.
+  EXPECT_NE(ErrorOf(Replace(LabRig(), "\"watchdog_ms\": 3000", "\"watchdog_ms\": 1500")).find("safety.watchdog_ms"),
             std::string::npos);
 }
 
