@@ -25,6 +25,8 @@ struct CaptureArguments {
 int RunCapture(const CaptureArguments& a) {
   if (std::filesystem::exists(a.out) && !std::filesystem::is_empty(a.out) && !a.force)
     throw core::InputError("--out " + a.out + ": the folder exists and is not empty (give --force to write into it)");
+  TerminalProgress progress(a.quiet);
+  CancelOnSignal cancel_on_signal(progress);  // before opening: that can take seconds
   hw::Rig rig = hw::OpenRig(a.rig);
   CaptureOptions options;
   options.count = a.count;
@@ -35,9 +37,6 @@ int RunCapture(const CaptureArguments& a) {
   if (options.laser_on && !rig.laser) throw core::InputError("--laser on: rig " + a.rig + " has no laser");
   if (options.filter_closed && !rig.filter) throw core::InputError("--filter closed: rig " + a.rig + " has no filter");
   PrepareOutputDirectory(a.out, a.force);
-
-  TerminalProgress progress(a.quiet);
-  CancelOnSignal cancel_on_signal(progress);
   const CaptureResult result = CapturePictures(rig, options, progress);
   std::cout << "captured " << result.written << " picture(s) from " << rig.camera->Id() << " into " << a.out << "\n";
   if (result.cancelled) {

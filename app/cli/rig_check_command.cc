@@ -15,10 +15,10 @@ struct RigCheckArguments {
 };
 
 int RunRigCheck(const RigCheckArguments& a) {
-  hw::Rig rig = hw::OpenRig(a.rig);  // validates the file: a bad field is exit 2
-  std::cout << "rig " << rig.name << ": configuration valid\n";
   TerminalProgress progress(a.quiet);
   CancelOnSignal cancel_on_signal(progress);
+  hw::Rig rig = hw::OpenRig(a.rig);  // validates the file: a bad field is exit 2
+  std::cout << "rig " << rig.name << ": configuration valid\n";
   RigCheckOptions options;
   options.laser_confirmed = a.confirm_laser;
   int failed = 0;
