@@ -60,7 +60,21 @@ Rig BuildHardwareRig(const HardwareRigConfig& config, gpio::LineProvider& lines,
         std::make_unique<gpio::GpioStepper>(config.turntable->stepper, lines, clock), config.turntable->steps_per_frame);
   else
     rig.positioner = std::make_unique<OperatorPositioner>(std::move(wait_for_operator));
-  if (config.camera) rig.camera = std::make_unique<aravis::AravisCamera>(*config.camera);
+  if (config.camera) {
+    auto camera = std::make_unique<aravis::AravisCamera>(*config.camera);
+    if (config.camera_trigger_line.configured()) {
+      gpio::LineSpec spec = config.camera_trigger_line;
+      spec.role = "camera.trigger_line";
+      std::shared_ptr<gpio::OutputLine> line = lines.Output(spec, false);
+      const int pulse_us = config.camera_trigger_pulse_us;
+      camera->SetTriggerPulse([line, clock, pulse_us] {
+        line->Set(true);
+        clock->SleepUs(pulse_us);
+        line->Set(false);
+      });
+    }
+    rig.camera = std::move(camera);
+  }
   return rig;
 }
 

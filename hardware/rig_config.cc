@@ -57,7 +57,7 @@ aravis::AravisCameraOptions ReadCamera(const JsonFields& f, const std::string& s
   CheckKnownKeys(f, s, "camera",
                  {"backend", "address", "pixel_format", "width_px", "height_px", "offset_x_px", "offset_y_px",
                   "exposure_us", "gain", "trigger", "frame_rate_hz", "packet_size_bytes", "buffer_count",
-                  "grab_timeout_ms", "comment"});
+                  "grab_timeout_ms", "trigger_line", "trigger_pulse_us", "comment"});
   aravis::AravisCameraOptions c;
   c.device = f.String(f.Get(s, "address", "camera"), "camera.address");
   if (s.contains("pixel_format")) c.pixel_format = f.String(s["pixel_format"], "camera.pixel_format");
@@ -171,7 +171,14 @@ HardwareRigConfig ParseHardwareRig(const std::string& text, const std::string& s
   rig.name = root.contains("name") ? f.String(root["name"], "name") : source;
   if (root.contains("camera")) {
     RequireBackend(f, root["camera"], "camera", "aravis");
-    rig.camera = ReadCamera(f, source, root["camera"], rig.grab_timeout);
+    const Json& s = root["camera"];
+    rig.camera = ReadCamera(f, source, s, rig.grab_timeout);
+    if (s.contains("trigger_line")) {
+      if (rig.camera->trigger == "software" || rig.camera->trigger == "free-run")
+        f.Fail("camera.trigger", "a hardware trigger source such as \"Line0\" when camera.trigger_line is given");
+      rig.camera_trigger_line = ReadLine(f, s["trigger_line"], "camera.trigger_line");
+      rig.camera_trigger_pulse_us = IntegerOr(f, s, "camera", "trigger_pulse_us", 100, 1, 100000);
+    }
   }
   if (root.contains("laser")) {
     const Json& s = root["laser"];

@@ -30,6 +30,8 @@ struct TurntableConfig {
 struct HardwareRigConfig {
   std::string name;
   std::optional<aravis::AravisCameraOptions> camera;
+  gpio::LineSpec camera_trigger_line;  // optional: a GPIO output that fires a hardware trigger
+  int camera_trigger_pulse_us = 100;
   std::chrono::milliseconds grab_timeout{2000};
   std::optional<gpio::LineSpec> laser_enable;
   gpio::LineSpec laser_interlock;

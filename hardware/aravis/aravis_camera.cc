@@ -195,9 +195,12 @@ Picture AravisCamera::Grab(std::chrono::milliseconds timeout) {
   const std::string name = "camera " + id_;
   if (control_lost_->load()) throw CameraLostError(name + ": control of the camera was lost");
   const bool software = options_.trigger == "software";
-  if (software) {
+  if (software || fire_trigger_) {
     // Pictures still queued were taken before this trigger (the scene may have changed since).
     while (ArvBuffer* stale = arv_stream_try_pop_buffer(h_->stream)) arv_stream_push_buffer(h_->stream, stale);
+  }
+  if (fire_trigger_ && !software) fire_trigger_();
+  if (software) {
     GError* error = nullptr;
     arv_camera_software_trigger(h_->camera, &error);
     if (control_lost_->load()) {

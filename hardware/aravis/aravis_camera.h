@@ -8,6 +8,7 @@
 // refuses), core::RuntimeError (the camera cannot be opened).
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -62,6 +63,10 @@ class AravisCamera final : public Camera {
   // unwrapped), so a gap shows a picture that was lost.
   Picture Grab(std::chrono::milliseconds timeout) override;
 
+  // Hardware trigger: called in Grab() after stale pictures are dropped and before waiting, to
+  // fire the trigger line (a GPIO output wired to the camera's Line0, say).
+  void SetTriggerPulse(std::function<void()> fire) { fire_trigger_ = std::move(fire); }
+
   bool ControlLost() const { return control_lost_->load(); }
   const CameraStats& stats() const { return stats_; }
   std::string PixelFormatName() const { return options_.pixel_format; }
@@ -86,6 +91,7 @@ class AravisCamera final : public Camera {
   std::uint64_t last_camera_id_ = 0;
   std::uint64_t unwrapped_id_ = 0;
   CameraStats stats_;
+  std::function<void()> fire_trigger_;
 };
 
 }  // namespace colorscan::hw::aravis

@@ -123,5 +123,26 @@ TEST(ScanThroughAravis, PicturesWithDroppedPacketsAreReportedAsIncomplete) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, 20s);
 }
 
+// A hardware trigger (here Line0, which nothing on loopback can fire) waits for the line; the
+// trigger pulse (a GPIO output on a real rig) is sent once per picture, after stale pictures
+// are dropped, and a picture that never comes is a timeout, not a hang.
+TEST(ScanThroughAravis, AHardwareTriggerPulseIsSentForEachPicture) {
+  hw::aravis::FakeGvCameraOptions fake;
+  fake.serial = "CSTRIG01";
+  hw::aravis::FakeGvCamera camera_server(fake);
+  hw::aravis::AravisCameraOptions options;
+  options.device = "127.0.0.1";
+  options.pixel_format = "Mono8";
+  options.width_px = 128;
+  options.height_px = 128;
+  options.trigger = "Line0";
+  hw::aravis::AravisCamera camera(options);
+  int pulses = 0;
+  camera.SetTriggerPulse([&] { ++pulses; });
+  for (int i = 0; i < 3; ++i) EXPECT_THROW(camera.Grab(200ms), hw::CameraTimeoutError);
+  EXPECT_EQ(pulses, 3);
+  EXPECT_EQ(camera.stats().timeouts, 3u);
+}
+
 }  // namespace
 }  // namespace colorscan::app

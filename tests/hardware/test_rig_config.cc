@@ -66,6 +66,11 @@ TEST(RigConfig, ABadFieldIsNamed) {
             std::string::npos);
   EXPECT_NE(ErrorOf(Replace(LabRig(), "\"settle_ms\": 300", "\"settle_ms\": 300, \"sttle\": 1")).find("filter.sttle"),
             std::string::npos);
+  // A trigger line fires a hardware trigger: with the software trigger it is a mistake.
+  EXPECT_NE(ErrorOf(Replace(LabRig(), "\"grab_timeout_ms\": 2000", "\"grab_timeout_ms\": 2000, \"trigger_line\": "
+                                      "{\"chip\": \"gpiochip0\", \"line\": 4}"))
+                .find("camera.trigger"),
+            std::string::npos);
   // A watchdog shorter than a grab would turn the laser off during every slow picture.
   EXPECT_NE(ErrorOf(Replace(LabRig(), "\"watchdog_ms\": 3000", "\"watchdog_ms\": 1500")).find("safety.watchdog_ms"),
             std::string::npos);
