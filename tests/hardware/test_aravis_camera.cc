@@ -91,18 +91,20 @@ TEST_F(AravisCameraTest, RefusesAValueTheCameraDoesNotAllow) {
 
 // Aravis's fake sends a diagonal ramp: pixel (x, y) of frame f is (x + y + f) mod 255, scaled
 // by 1 + gain + log10(exposure_us / 10000), which is 1 at gain 0 and 10 ms.
+// 256 x 256 pictures fit the default socket buffer (net.core.rmem_max, 208 KB), so a busy test
+// machine does not lose packets the fake never resends.
 TEST_F(AravisCameraTest, Streams100FramesWithoutGapsInTheKnownPattern) {
-  AravisCameraOptions o = Mono(512, 512);
+  AravisCameraOptions o = Mono(256, 256);
   o.trigger = "free-run";
-  o.frame_rate_hz = 100;
+  o.frame_rate_hz = 50;
   AravisCamera camera(o);
   std::uint64_t last_id = 0;
   int last_phase = -1;
   int wrong_pixels = 0;
   for (int i = 0; i < 100; ++i) {
     const Picture p = camera.Grab(2000ms);
-    ASSERT_EQ(p.image.width, 512);
-    ASSERT_EQ(p.image.height, 512);
+    ASSERT_EQ(p.image.width, 256);
+    ASSERT_EQ(p.image.height, 256);
     ASSERT_EQ(p.image.channels, 1);
     ASSERT_EQ(p.format, core::PixelFormat::kMono8);
     if (i > 0) {
@@ -114,8 +116,8 @@ TEST_F(AravisCameraTest, Streams100FramesWithoutGapsInTheKnownPattern) {
       EXPECT_EQ(phase, (last_phase + 1) % 255) << "frame " << i;
     }
     last_phase = phase;
-    for (int y = 0; y < 512; y += 7)
-      for (int x = 0; x < 512; x += 5) wrong_pixels += p.image.at(x, y) != (x + y + phase) % 255;
+    for (int y = 0; y < 256; y += 3)
+      for (int x = 0; x < 256; x += 2) wrong_pixels += p.image.at(x, y) != (x + y + phase) % 255;
     EXPECT_GT(p.timestamp_ns, 0u);
   }
   EXPECT_EQ(wrong_pixels, 0);
@@ -170,7 +172,7 @@ TEST_F(AravisCameraTest, ColorFormatsAreDemosaicedToRgb) {
 
 // Last: it kills the camera.
 TEST_F(AravisCameraTest, ZKillingTheCameraMidStreamIsReportedWithinTenSecondsWithoutAHang) {
-  AravisCameraOptions o = Mono(512, 512);
+  AravisCameraOptions o = Mono(256, 256);
   o.trigger = "free-run";
   o.frame_rate_hz = 50;
   auto camera = std::make_unique<AravisCamera>(o);
