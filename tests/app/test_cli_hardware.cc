@@ -113,6 +113,18 @@ TEST_F(HardwareCli, RigCheckOfASimulatedRigTurnsTheLaserOnOnlyWhenConfirmed) {
   EXPECT_NE(r.out.find("stepper: ok: moved to steps 0, 389 and back"), std::string::npos) << r.out;
 }
 
+TEST_F(HardwareCli, AlignmentModeNeedsConfirmationAndEndsByItself) {
+  CliRun r = RunCli("rig align sim --seconds 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("confirmation"), std::string::npos) << r.err;
+  const auto start = std::chrono::steady_clock::now();
+  r = RunCli("rig align sim --seconds 1 --confirm-laser");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+  EXPECT_NE(r.err.find("the laser is ON for at most 1 s"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("alignment mode ended (timeout): the laser is off"), std::string::npos) << r.out;
+}
+
 TEST_F(HardwareCli, RigCheckNamesTheBadFieldOfARigFile) {
   std::string text = colorscan::core::ReadWholeFile(Rig("fake-gige-camera.json"));
   text.replace(text.find("\"BayerRG8\""), 10, "\"YUV422\"");
