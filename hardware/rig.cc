@@ -45,6 +45,7 @@ Rig MakeCameraRig(const std::string& device) {
   Rig rig;
   rig.name = "aravis:" + device;
   rig.camera = std::make_unique<aravis::AravisCamera>(options);
+  rig.reopen_camera = [options] { return std::make_unique<aravis::AravisCamera>(options); };
   return rig;
 }
 

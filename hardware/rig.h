@@ -37,6 +37,9 @@ struct Rig {
   std::chrono::milliseconds grab_timeout{2000};
   std::chrono::milliseconds watchdog_timeout{2000};
   std::function<bool()> interlock_closed;
+  // Opens the camera again after its control was lost (cable re-plugged, camera restarted);
+  // empty where that is not possible (simulated rigs). Throws like the first opening.
+  std::function<std::unique_ptr<Camera>()> reopen_camera;
   // Set for simulated rigs only: the world behind the devices, for ground truth. Processing
   // code never reads it.
   std::shared_ptr<sim::SimWorld> simulation;

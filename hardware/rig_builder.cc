@@ -62,6 +62,9 @@ Rig BuildHardwareRig(const HardwareRigConfig& config, gpio::LineProvider& lines,
     rig.positioner = std::make_unique<OperatorPositioner>(std::move(wait_for_operator));
   if (config.camera) {
     auto camera = std::make_unique<aravis::AravisCamera>(*config.camera);
+    // A reopened camera has no trigger pulse: a rig with a trigger line does not reconnect.
+    if (!config.camera_trigger_line.configured())
+      rig.reopen_camera = [options = *config.camera] { return std::make_unique<aravis::AravisCamera>(options); };
     if (config.camera_trigger_line.configured()) {
       gpio::LineSpec spec = config.camera_trigger_line;
       spec.role = "camera.trigger_line";

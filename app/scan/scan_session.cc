@@ -32,9 +32,19 @@ class LaserOffGuard {
   hw::Laser& laser_;
 };
 
-// A picture, taken again after a timeout or an incomplete picture (retry the step); a lost
-// camera or any other fault propagates at once.
-hw::Picture GrabWithRetries(hw::Rig& rig, const FrameScanOptions& options, hw::LaserWatchdog& watchdog) {
+// Reopens a lost camera with the laser off (it is turned back on for a laser picture).
+void Reconnect(hw::Rig& rig, bool laser_picture, hw::LaserWatchdog& watchdog) {
+  rig.laser->SetOn(false);
+  rig.camera.reset();  // release the lost one first: one controller per camera
+  rig.camera = rig.reopen_camera();
+  watchdog.Kick();
+  if (laser_picture) rig.laser->SetOn(true);
+}
+
+// A picture, taken again after a timeout or an incomplete picture (retry the step), and after
+// a lost camera once it is reopened; any other fault propagates at once.
+hw::Picture GrabWithRetries(hw::Rig& rig, const FrameScanOptions& options, hw::LaserWatchdog& watchdog,
+                            int& reconnects_left, bool laser_picture = false) {
   const auto timeout = std::max(options.grab_timeout, rig.grab_timeout);
   for (int attempt = 0;; ++attempt) {
     watchdog.Kick();
@@ -42,15 +52,20 @@ hw::Picture GrabWithRetries(hw::Rig& rig, const FrameScanOptions& options, hw::L
       return rig.camera->Grab(timeout);
     } catch (const hw::CameraTimeoutError&) {
       if (attempt >= options.grab_retries) throw;
+    } catch (const hw::CameraLostError&) {
+      if (!rig.reopen_camera || reconnects_left <= 0) throw;
+      --reconnects_left;
+      Reconnect(rig, laser_picture, watchdog);
     }
   }
 }
 
-hw::Picture GrabLaserPicture(hw::Rig& rig, const FrameScanOptions& options, hw::LaserWatchdog& watchdog) {
+hw::Picture GrabLaserPicture(hw::Rig& rig, const FrameScanOptions& options, hw::LaserWatchdog& watchdog,
+                             int& reconnects_left) {
   watchdog.Kick();
   rig.laser->SetOn(true);
   LaserOffGuard off(*rig.laser);
-  hw::Picture picture = GrabWithRetries(rig, options, watchdog);
+  hw::Picture picture = GrabWithRetries(rig, options, watchdog, reconnects_left, true);
   // Tripped during the picture: it may have been taken with the laser off, and the controlling
   // thread was not in control; the frame fails rather than use it.
   if (watchdog.Tripped()) throw core::RuntimeError("laser watchdog: " + watchdog.Reason() + "; the laser is off");
@@ -95,7 +110,8 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
   // The paper's first step: laser off, filter open, the color picture.
   rig.laser->SetOn(false);
   rig.filter->MoveTo(hw::Filter::Position::kOpen);
-  const hw::Picture color = GrabWithRetries(rig, options, watchdog);
+  int reconnects_left = options.reconnects;
+  const hw::Picture color = GrabWithRetries(rig, options, watchdog, reconnects_left);
   pipeline.SetColorPicture(color.image, color.format);
 
   rig.filter->MoveTo(hw::Filter::Position::kClosed);
@@ -110,8 +126,9 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
     const int step = rig.sweep.first_step + i * stride;
     watchdog.Kick();
     rig.laser_stepper->MoveTo(step);
-    hw::Picture picture = GrabLaserPicture(rig, options, watchdog);
-    if (options.dark_pictures) SubtractDark(picture.image, GrabWithRetries(rig, options, watchdog).image);
+    hw::Picture picture = GrabLaserPicture(rig, options, watchdog, reconnects_left);
+    if (options.dark_pictures)
+      SubtractDark(picture.image, GrabWithRetries(rig, options, watchdog, reconnects_left).image);
     pipeline.AddLaserPicture(step, picture.image, picture.format);
     if (options.on_step) options.on_step(pipeline.frame(), step);
     progress.Report("laser sweep", std::size_t(i + 1), std::size_t(total));

@@ -23,8 +23,11 @@ struct FrameScanOptions {
   int step_stride = 1;  // 1: every step of the sweep; 2: every other (a quicker, coarser frame)
   std::chrono::milliseconds grab_timeout{2000};  // the rig's grab_timeout is used when longer
   // A picture that times out or arrives incomplete (hw::CameraTimeoutError) is taken again this
-  // many times before the frame fails; a lost camera (hw::CameraLostError) fails at once.
+  // many times before the frame fails.
   int grab_retries = 2;
+  // After a lost camera, this many reconnects per frame (rig.reopen_camera) with the laser off
+  // before the frame fails; 0 fails at once.
+  int reconnects = 1;
   // After each laser picture, a dark one (laser off, filter still closed) subtracted from it:
   // ambient light that passes the filter is removed, at twice the pictures per step.
   bool dark_pictures = false;

@@ -171,7 +171,7 @@ TEST_F(AravisCameraTest, ColorFormatsAreDemosaicedToRgb) {
 }
 
 // Last: it kills the camera.
-TEST_F(AravisCameraTest, ZKillingTheCameraMidStreamIsReportedWithinTenSecondsWithoutAHang) {
+TEST_F(AravisCameraTest, ZKillingTheCameraMidStreamIsReportedWithinTenSecondsAndItCanBeReopened) {
   AravisCameraOptions o = Mono(256, 256);
   o.trigger = "free-run";
   o.frame_rate_hz = 50;
@@ -205,6 +205,12 @@ TEST_F(AravisCameraTest, ZKillingTheCameraMidStreamIsReportedWithinTenSecondsWit
   camera.reset();
   EXPECT_LT(Clock::now() - closing, 15s);
   fake_->Stop();
+  // The camera comes back (restarted): opening it again works, as a scan's reconnect does.
+  delete fake_;
+  fake_ = new testing::FakeCameraProcess(COLORSCAN_FAKE_CAMERA, kSerial);
+  AravisCamera again(Mono(256, 256));
+  const Picture p = again.Grab(2000ms);
+  EXPECT_EQ(p.image.width, 256);
 }
 
 }  // namespace

@@ -199,6 +199,7 @@ TEST_F(LaserSafety, PersistentTimeoutsFailTheFrameWithTheLaserOff) {
   EXPECT_FALSE(rig_.laser->IsOn());
 }
 
+// Without a way to reopen the camera (rig.reopen_camera empty) the frame fails at once.
 TEST_F(LaserSafety, ALostCameraIsNotRetriedAndTheLaserIsOff) {
   camera_->fault = [](int grab) {
     if (grab == 4) throw CameraLostError("camera: control of the camera was lost (test)");
@@ -209,6 +210,35 @@ TEST_F(LaserSafety, ALostCameraIsNotRetriedAndTheLaserIsOff) {
   EXPECT_EQ(camera_->records.size(), 5u);
   EXPECT_TRUE(camera_->records.back().laser_on);  // it failed during a laser picture...
   EXPECT_FALSE(rig_.laser->IsOn());               // ...and the laser went off on the way out
+}
+
+TEST_F(LaserSafety, ALostCameraIsReopenedWithTheLaserOffAndTheFrameCompletes) {
+  camera_->fault = [](int grab) {
+    if (grab == 4) throw CameraLostError("camera: control of the camera was lost (test)");
+  };
+  camera_ = nullptr;  // the lost camera is destroyed when it is reopened
+  int reopened = 0;
+  bool laser_on_at_reopen = true;
+  ObservedCamera* fresh = nullptr;
+  rig_.reopen_camera = [&]() -> std::unique_ptr<Camera> {
+    ++reopened;
+    laser_on_at_reopen = sim_->laser->IsOn();
+    auto camera = std::make_unique<ObservedCamera>(*sim_->camera, *sim_->laser, *sim_->filter);
+    fresh = camera.get();
+    return camera;
+  };
+  core::SilentProgress progress;
+  bool cancelled = true;
+  const core::OrganizedFrame frame = Scan(progress, &cancelled);
+  EXPECT_FALSE(cancelled);
+  EXPECT_EQ(reopened, 1);
+  EXPECT_FALSE(laser_on_at_reopen);
+  ASSERT_NE(fresh, nullptr);
+  // Grab 4 was the 4th laser picture: it and the six after it came from the reopened camera.
+  ASSERT_EQ(fresh->records.size(), 7u);
+  for (const auto& r : fresh->records) EXPECT_TRUE(r.laser_on && r.filter_closed);
+  EXPECT_FALSE(rig_.laser->IsOn());
+  EXPECT_GT(frame.ToPointCloud().size(), 1000u);
 }
 
 TEST_F(LaserSafety, AStepperFaultLeavesTheLaserOff) {
