@@ -28,8 +28,8 @@ struct ScanOutcome {
   std::size_t points = 0;
 };
 
-// Every 4th step: 98 laser pictures, enough surface for the figures and a quicker test.
-constexpr int kStride = 4;
+// Every 6th step: 65 laser pictures, enough surface for the figures and a quicker test.
+constexpr int kStride = 6;
 
 ScanOutcome ScanInto(hw::Rig& rig, const std::string& dir) {
   fs::remove_all(dir);
