@@ -33,7 +33,8 @@ class HardwareCli : public ::testing::Test {
   static void TearDownTestSuite() { delete fake_; }
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           (std::string("colorscan_hwcli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           (std::string("colorscan_hwcli_") + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }

@@ -3,6 +3,8 @@
 // a config drive the configured lines (through the recording fake: no GPIO chip exists here).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "core/common/errors.h"
@@ -91,7 +93,8 @@ TEST(RigConfig, AScanningRigNeedsEveryDevice) {
 
 TEST(RigConfig, OpeningItOnThisMachineNamesTheMissingChip) {
   // No GPIO chip exists here: the laser's line is opened first and its chip is named.
-  const auto path = std::filesystem::temp_directory_path() / "colorscan_rig_config_test.json";
+  const auto path =
+      std::filesystem::temp_directory_path() / ("colorscan_rig_config_" + std::to_string(::getpid()) + ".json");
   core::WriteFileAtomically(path.string(), Replace(LabRig(), "\"chip\": \"gpiochip0\", \"line\": 17",
                                                    "\"chip\": \"gpiochip-absent\", \"line\": 17"));
   try {
