@@ -12,6 +12,8 @@ colorscan_library(colorscan_core
   image/bayer.cc
   image/line_region.cc
   image/png_codec.cc
+  image/bayer_layout.cc
+  image/image_file.cc
   io/atomic_file.cc
   io/atomic_writer.cc
   io/json_fields.cc

@@ -3,6 +3,9 @@ add_executable(colorscan-cli
   main.cc
   demo_command.cc
   export_command.cc
+  devices_command.cc
+  capture_command.cc
+  rig_check_command.cc
   info_command.cc
   reprocess_command.cc
   scan_command.cc

@@ -13,5 +13,8 @@ void AddInfoCommand(CLI::App& app, Runner& run);
 void AddDemoCommand(CLI::App& app, Runner& run);
 void AddExportCommand(CLI::App& app, Runner& run);
 void AddReprocessCommand(CLI::App& app, Runner& run);
+void AddDevicesCommand(CLI::App& app, Runner& run);
+void AddCaptureCommand(CLI::App& app, Runner& run);
+void AddRigCommand(CLI::App& app, Runner& run);  // rig check
 
 }  // namespace colorscan::app::cli

@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   app::cli::AddDemoCommand(app, run);
   app::cli::AddExportCommand(app, run);
   app::cli::AddReprocessCommand(app, run);
+  app::cli::AddDevicesCommand(app, run);
+  app::cli::AddCaptureCommand(app, run);
+  app::cli::AddRigCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
