@@ -1,5 +1,11 @@
 # app: the workflows, as a plain C++ library without Qt, and the entry points.
 colorscan_library(colorscan_app
+  calibration/calibration_capture.cc
+  calibration/calibration_report.cc
+  calibration/camera_wizard.cc
+  calibration/laser_wizard.cc
+  calibration/sim_calibration.cc
+  calibration/sim_target_views.cc
   project/project.cc
   scan/scan_session.cc
   demo/demo.cc

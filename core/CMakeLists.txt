@@ -1,9 +1,28 @@
 # core: the engine. Pure C++ on Eigen, OpenCV and small libraries; never Qt, never a device.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
+# The built-in calibration target (the paper's drone), compiled in from its documented JSON.
+set(DRONE_TARGET_INC ${CMAKE_CURRENT_BINARY_DIR}/generated/drone_target.inc)
+add_custom_command(
+  OUTPUT ${DRONE_TARGET_INC}
+  COMMAND ${CMAKE_COMMAND} -DIN=${COLORSCAN_RESOURCE_DIR}/targets/drone.json -DOUT=${DRONE_TARGET_INC}
+          -P ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
+  DEPENDS ${COLORSCAN_RESOURCE_DIR}/targets/drone.json ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
+  COMMENT "Embedding resources/targets/drone.json")
+
 colorscan_library(colorscan_core
   calibration/calibration.cc
   calibration/calibration_file.cc
+  calibration/camera_calibration.cc
+  calibration/laser_plane_calibration.cc
+  calibration/picture_files.cc
+  calibration/pit_detection.cc
+  calibration/pit_lattice.cc
+  calibration/rotating_plane_fit.cc
+  calibration/target_color.cc
+  calibration/target_laser_line.cc
+  calibration/two_plane_target.cc
+  ${DRONE_TARGET_INC}
   camera/camera_model.cc
   evaluation/mesh_distance.cc
   frame/organized_frame.cc
@@ -21,3 +40,5 @@ target_link_libraries(colorscan_core
   PUBLIC Eigen3::Eigen
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json nanoflann::nanoflann
           tinyobjloader::tinyobjloader OpenMP::OpenMP_CXX)
+target_include_directories(colorscan_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(colorscan_core PRIVATE opencv_calib3d)  # camera calibration (calibration/)

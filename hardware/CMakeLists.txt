@@ -17,6 +17,7 @@ colorscan_library(colorscan_hardware
   sim/sim_devices.cc
   sim/sim_renderer.cc
   sim/sim_rig_config.cc
+  sim/sim_targets.cc
   sim/sim_world.cc
   ${SIM_DEFAULT_RIG_INC})
 target_include_directories(colorscan_hardware PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
 add_executable(colorscan-cli
   main.cc
+  calibrate_command.cc
   demo_command.cc
   info_command.cc
   scan_command.cc

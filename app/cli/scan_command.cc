@@ -29,6 +29,8 @@ int RunScan(const ScanArguments& a) {
   // Check all input before touching anything on disk.
   core::Calibration calibration;
   if (!a.calibration.empty()) calibration = core::ReadCalibration(a.calibration);
+  if (!a.calibration.empty() && calibration.laser.empty())
+    throw core::InputError("--calibration " + a.calibration + ": it has no laser calibration yet (run calibrate laser)");
   if (!a.object.empty() && !std::filesystem::exists(a.object))
     throw core::InputError("--object " + a.object + ": no such file");
   if (std::filesystem::exists(a.out) && !std::filesystem::is_empty(a.out) && !a.force)

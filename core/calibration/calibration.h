@@ -36,6 +36,8 @@ struct LaserCalibration {
 
   // The plane of a step: the per-step plane when there is one, else the rotating model's.
   std::optional<Eigen::Vector4d> PlaneAtStep(int step) const;
+  // True before the laser is calibrated (a camera-only calibration file).
+  bool empty() const { return planes.empty() && !rotating; }
 };
 
 // Camera values to linear reflectance: (value - black_dn) / (white_dn - black_dn) per channel,

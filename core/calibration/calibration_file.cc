@@ -92,6 +92,8 @@ Calibration ParseCalibration(const std::string& json_text, const std::string& so
   const Json& format = f.Get(root, "format", "");
   if (format != "colorscan-calibration") f.Fail("format", "\"colorscan-calibration\"");
   const double version = f.Number(f.Get(root, "version", ""), "version");
+  if (version > 1)
+    f.Fail("version", "1 (the file is version " + Json(version).dump() + ", written by a newer colorscan; this one reads version 1)");
   if (version != 1) f.Fail("version", "1 (this colorscan reads calibration version 1)");
 
   Calibration cal;
@@ -100,7 +102,8 @@ Calibration ParseCalibration(const std::string& json_text, const std::string& so
   const Eigen::Matrix<double, 3, 4> m = f.Matrix<3, 4>(f.Get(camera, "M", "camera"), "camera.M");
   cal.camera_from_world = PoseFromProjection(m, cal.camera.K());
   cal.camera_rms_px = f.Number(f.Get(camera, "rms_px", "camera"), "camera.rms_px");
-  cal.laser = ParseLaser(f, f.Get(root, "laser", ""));
+  // A camera-only calibration (before `calibrate laser`) has no laser section.
+  if (root.contains("laser")) cal.laser = ParseLaser(f, root["laser"]);
   if (root.contains("color")) {
     const Json& color = root["color"];
     cal.color.black_dn = f.Number(f.Get(color, "black_dn", "color"), "color.black_dn");
@@ -137,6 +140,7 @@ std::string CalibrationToJson(const Calibration& cal) {
   Json color = {{"black_dn", cal.color.black_dn}, {"white_dn", VectorJson(cal.color.white_dn)}};
   Json root = {{"format", "colorscan-calibration"}, {"version", 1},
                {"camera", camera}, {"laser", laser}, {"color", color}};
+  if (cal.laser.planes.empty() && !cal.laser.rotating) root.erase("laser");  // camera-only
   return root.dump(2) + "\n";
 }
 

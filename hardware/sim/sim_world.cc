@@ -107,7 +107,23 @@ core::Image8 SimWorld::TakePicture(double exposure_us) {
   lighting.filter_closed = filter_closed_;
   lighting.exposure_scale = exposure_us / rig_.camera.exposure_us;
   const std::uint64_t index = (std::uint64_t(seed_) << 40) + pictures_taken_++;
+  if (showing_target_) return target_renderer_->Render(lighting, index);
   return renderer_->Render(lighting, index);
+}
+
+void SimWorld::ShowTarget(const std::optional<TargetPlacement>& placement) {
+  std::lock_guard lock(mutex_);
+  showing_target_ = placement.has_value();
+  if (!placement) return;
+  if (!target_renderer_) target_renderer_ = std::make_unique<TargetRenderer>(rig_, truth_);
+  target_renderer_->PrepareView(*placement);
+}
+
+bool SimWorld::showing_target() const { std::lock_guard lock(mutex_); return showing_target_; }
+
+const TargetRenderer* SimWorld::target_renderer() const {
+  std::lock_guard lock(mutex_);
+  return showing_target_ ? target_renderer_.get() : nullptr;
 }
 
 void SimWorld::WriteGroundTruth(const std::string& directory, int frame_count) const {

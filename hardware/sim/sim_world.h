@@ -16,6 +16,7 @@
 #include "core/geometry/point_cloud.h"
 #include "core/image/image.h"
 #include "hardware/sim/sim_rig_config.h"
+#include "hardware/sim/sim_targets.h"
 
 namespace colorscan::hw::sim {
 
@@ -58,6 +59,13 @@ class SimWorld {
   // The renderer of the current frame (tests read the exact signal and surface points).
   const SimRenderer& renderer() const { return *renderer_; }
 
+  // Calibration: a target stands in front of the camera instead of the object, until
+  // ShowTarget(std::nullopt) brings the object back. The placement is ground truth.
+  void ShowTarget(const std::optional<TargetPlacement>& placement);
+  bool showing_target() const;
+  // The renderer of the target shown (tests read true pit pixels); null when none is shown.
+  const TargetRenderer* target_renderer() const;
+
  private:
   void RebuildScene();
 
@@ -75,6 +83,8 @@ class SimWorld {
   std::uint64_t pictures_taken_ = 0;
   std::unique_ptr<RayScene> scene_;
   std::unique_ptr<SimRenderer> renderer_;
+  std::unique_ptr<TargetRenderer> target_renderer_;  // built on first use
+  bool showing_target_ = false;
 };
 
 // Loads a mesh for the simulator (PLY or OBJ with vertex colors or a texture), checks that it

@@ -9,3 +9,5 @@ colorscan_test(test_cli
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_cli colorscan-cli)
+# Calibration on the simulated rig: targets, detection, camera and laser, both wizards.
+colorscan_test(test_calibration_sim SOURCES test_calibration_sim.cc LIBS colorscan_app LABELS app ONE_PROCESS)

@@ -1,0 +1,242 @@
+#include "core/calibration/laser_plane_calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include "core/camera/camera_model.h"
+#include "core/common/errors.h"
+
+namespace colorscan::core {
+namespace {
+
+constexpr std::size_t kMaxPointsPerStep = 400;  // enough to fix a plane; keeps the sweep fit quick
+
+double Extent(const std::vector<Eigen::Vector3d>& points) {
+  if (points.empty()) return 0;
+  Eigen::Vector3d low = points[0], high = points[0];
+  for (const auto& p : points) low = low.cwiseMin(p), high = high.cwiseMax(p);
+  return (high - low).norm();
+}
+
+std::vector<Eigen::Vector3d> Thinned(const std::vector<Eigen::Vector3d>& points, std::size_t at_most) {
+  if (points.size() <= at_most) return points;
+  std::vector<Eigen::Vector3d> kept;
+  const double stride = double(points.size()) / at_most;
+  for (std::size_t k = 0; k < at_most; ++k) kept.push_back(points[std::size_t(k * stride)]);
+  return kept;
+}
+
+// Whether a point of plane A (across = x) or B (across = y) lies on or near a pit.
+bool NearPit(const TwoPlaneTarget& t, double across, double z, double margin_mm) {
+  const int column = std::clamp(int(std::lround((across - t.first_column_mm) / t.pitch_mm)), 0, t.columns - 1);
+  const int row = std::clamp(int(std::lround((z - t.first_row_mm) / t.pitch_mm)), 0, t.rows - 1);
+  const double du = across - (t.first_column_mm + column * t.pitch_mm), dz = z - (t.first_row_mm + row * t.pitch_mm);
+  const double reach = t.pit_diameter_mm / 2 + margin_mm;
+  return du * du + dz * dz < reach * reach;
+}
+
+double Distance(const Eigen::Vector4d& plane, const Eigen::Vector3d& p) { return plane.head<3>().dot(p) + plane[3]; }
+
+std::vector<Eigen::Vector3d> Within(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector4d& plane,
+                                    double max_mm) {
+  std::vector<Eigen::Vector3d> kept;
+  for (const auto& p : points)
+    if (std::abs(Distance(plane, p)) <= max_mm) kept.push_back(p);
+  return kept;
+}
+
+// The plane of a crossing step, fitted twice: the second time without the points the first
+// fit found far off (a reflection, a pit's floor).
+std::optional<StepPlane> FitStep(const TargetLaserPoints& s, const LaserPlaneCalibrationOptions& o) {
+  if (int(s.on_a_mm.size()) < o.min_points_per_plane || int(s.on_b_mm.size()) < o.min_points_per_plane) return {};
+  if (Extent(s.on_a_mm) < o.min_span_mm || Extent(s.on_b_mm) < o.min_span_mm) return {};
+  std::vector<Eigen::Vector3d> all = s.on_a_mm;
+  all.insert(all.end(), s.on_b_mm.begin(), s.on_b_mm.end());
+  StepPlane fit;
+  fit.step = s.step;
+  fit.plane = FitPlaneTls(all, &fit.rms_mm);
+  const std::vector<Eigen::Vector3d> kept = Within(all, fit.plane, o.max_point_residual_mm);
+  if (kept.size() < all.size() && kept.size() >= 3) fit.plane = FitPlaneTls(kept, &fit.rms_mm);
+  fit.points_a = int(Within(s.on_a_mm, fit.plane, o.max_point_residual_mm).size());
+  fit.points_b = int(Within(s.on_b_mm, fit.plane, o.max_point_residual_mm).size());
+  if (fit.points_a < o.min_points_per_plane || fit.points_b < o.min_points_per_plane) return {};
+  return fit;
+}
+
+std::vector<StepPoints> SweepPoints(const std::vector<TargetLaserPoints>& steps, const std::vector<int>& leave_out) {
+  std::vector<StepPoints> out;
+  for (const auto& s : steps) {
+    if (std::find(leave_out.begin(), leave_out.end(), s.step) != leave_out.end()) continue;
+    StepPoints p;
+    p.step = s.step;
+    p.points_mm = Thinned(s.on_a_mm, kMaxPointsPerStep / 2);
+    const auto b = Thinned(s.on_b_mm, kMaxPointsPerStep / 2);
+    p.points_mm.insert(p.points_mm.end(), b.begin(), b.end());
+    if (!p.points_mm.empty()) out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// The rotating model from the per-step planes (a guess) and then all points, fitted twice:
+// the second time without points farther than the limit from the first fit.
+RotatingPlaneModel FitSweep(const std::vector<TargetLaserPoints>& steps, const std::vector<StepPlane>& planes,
+                            const std::vector<int>& leave_out, const LaserPlaneCalibrationOptions& o, double* rms_mm) {
+  std::vector<int> ks;
+  std::vector<Eigen::Vector4d> ps;
+  for (const auto& p : planes)
+    if (std::find(leave_out.begin(), leave_out.end(), p.step) == leave_out.end()) ks.push_back(p.step), ps.push_back(p.plane);
+  const auto guess = GuessRotatingPlane(ks, ps);
+  if (!guess) throw RuntimeError("laser calibration: the per-step planes do not turn about an axis");
+  std::vector<StepPoints> points = SweepPoints(steps, leave_out);
+  RotatingPlaneModel model = FitRotatingPlane(points, *guess, rms_mm);
+  for (auto& s : points) {
+    const Eigen::Vector4d plane = model.PlaneAtStep(s.step);
+    s.points_mm = Within(s.points_mm, plane, o.max_point_residual_mm);
+  }
+  return FitRotatingPlane(points, model, rms_mm);
+}
+
+double RmsTo(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector4d& plane, double max_mm) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& p : points) {
+    const double d = Distance(plane, p);
+    if (std::abs(d) > 3 * max_mm) continue;  // a gross outlier would judge neither model
+    sum += d * d, ++n;
+  }
+  return n ? sum / n : 0;
+}
+
+}  // namespace
+
+std::string LaserPlaneCalibrationOptions::Validate() const {
+  if (!(edge_margin_mm >= 0)) return "edge_margin_mm: at least 0";
+  if (!(pit_margin_mm >= 0)) return "pit_margin_mm: at least 0";
+  if (min_points_per_plane < 3) return "min_points_per_plane: at least 3";
+  if (!(min_span_mm > 0)) return "min_span_mm: above 0";
+  if (!(max_point_residual_mm > 0)) return "max_point_residual_mm: above 0";
+  if (holdout_every < 2) return "holdout_every: at least 2";
+  return {};
+}
+
+Eigen::Vector4d FitPlaneTls(const std::vector<Eigen::Vector3d>& points, double* rms_mm) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : points) centroid += p;
+  centroid /= double(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) scatter += (p - centroid) * (p - centroid).transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(scatter, Eigen::ComputeFullU);
+  const Eigen::Vector3d normal = svd.matrixU().col(2);
+  if (rms_mm) *rms_mm = std::sqrt(std::max(0.0, svd.singularValues()[2]) / double(points.size()));
+  return {normal.x(), normal.y(), normal.z(), -normal.dot(centroid)};
+}
+
+TargetLaserPoints LaserPointsOnTarget(const Calibration& camera, const TwoPlaneTarget& target, int step,
+                                      const std::vector<LineSample>& samples, const LaserPlaneCalibrationOptions& o) {
+  TargetLaserPoints out;
+  out.step = step;
+  const Eigen::Isometry3d world_from_camera = camera.camera_from_world.inverse();
+  const Eigen::Vector3d c = world_from_camera.translation();
+  const double m = o.edge_margin_mm;
+  for (const auto& s : samples) {
+    const Eigen::Vector3d dir = world_from_camera.linear() * PixelRay(camera.camera, {s.u_px, double(s.row)});
+    // The ray meets plane A (y = 0) and plane B (x = 0); the camera sees the first hit inside a plate.
+    double best_t = 1e300;
+    int best_plane = -1;
+    for (int plane = 0; plane < 2; ++plane) {
+      const int zero_axis = plane == 0 ? 1 : 0, across_axis = 1 - zero_axis;
+      if (std::abs(dir[zero_axis]) < 1e-12) continue;
+      const double t = -c[zero_axis] / dir[zero_axis];
+      const Eigen::Vector3d x = c + t * dir;
+      const bool inside = t > 0 && x[across_axis] >= m && x[across_axis] <= target.plane_width_mm - m && x.z() >= m &&
+                          x.z() <= target.plane_height_mm - m;
+      if (inside && t < best_t) best_t = t, best_plane = plane;
+    }
+    if (best_plane < 0) continue;
+    const Eigen::Vector3d x = c + best_t * dir;
+    if (NearPit(target, best_plane == 0 ? x.x() : x.y(), x.z(), o.pit_margin_mm)) continue;
+    (best_plane == 0 ? out.on_a_mm : out.on_b_mm).push_back(c + best_t * dir);
+  }
+  return out;
+}
+
+LaserPlaneCalibrationResult CalibrateLaserPlanes(const std::vector<TargetLaserPoints>& steps,
+                                                 const LaserPlaneCalibrationOptions& o) {
+  if (const std::string problem = o.Validate(); !problem.empty()) throw InputError("laser calibration options: " + problem);
+  LaserPlaneCalibrationResult result;
+  std::map<int, const TargetLaserPoints*> by_step;
+  for (const auto& s : steps) {
+    by_step[s.step] = &s;
+    if (auto fit = FitStep(s, o)) {
+      // One orientation for all normals, so that they turn smoothly with the step.
+      if (!result.per_step.empty() && fit->plane.head<3>().dot(result.per_step.front().plane.head<3>()) < 0)
+        fit->plane = -fit->plane;
+      result.per_step.push_back(*fit);
+    }
+  }
+  std::sort(result.per_step.begin(), result.per_step.end(), [](auto& a, auto& b) { return a.step < b.step; });
+  if (result.per_step.size() < 2)
+    throw RuntimeError("laser calibration: " + std::to_string(result.per_step.size()) +
+                       " step(s) crossed both target planes; at least 2 are needed (is the target where the sweep "
+                       "crosses its edge?)");
+
+  // Held-out steps: every Nth crossing step, never the first or last (they need neighbours).
+  std::vector<int> held_out;
+  for (std::size_t i = 1; i + 1 < result.per_step.size(); ++i)
+    if (i % o.holdout_every == 1) held_out.push_back(result.per_step[i].step);
+  double sq_step = 0, sq_rotating = 0;
+  if (!held_out.empty() && result.per_step.size() >= 4) {
+    double ignored = 0;
+    const RotatingPlaneModel without = FitSweep(steps, result.per_step, held_out, o, &ignored);
+    for (std::size_t i = 1; i + 1 < result.per_step.size(); ++i) {
+      if (i % o.holdout_every != 1) continue;
+      const StepPlane& before = result.per_step[i - 1];
+      const StepPlane& after = result.per_step[i + 1];
+      const int k = result.per_step[i].step;
+      const double w = double(k - before.step) / double(after.step - before.step);
+      Eigen::Vector4d interpolated = (1 - w) * before.plane + w * after.plane;
+      interpolated /= interpolated.head<3>().norm();
+      std::vector<Eigen::Vector3d> points = by_step[k]->on_a_mm;
+      points.insert(points.end(), by_step[k]->on_b_mm.begin(), by_step[k]->on_b_mm.end());
+      sq_step += RmsTo(points, interpolated, o.max_point_residual_mm);
+      sq_rotating += RmsTo(points, without.PlaneAtStep(k), o.max_point_residual_mm);
+    }
+    result.holdout_per_step_mm = std::sqrt(sq_step / held_out.size());
+    result.holdout_rotating_mm = std::sqrt(sq_rotating / held_out.size());
+  }
+  const RotatingPlaneModel model = FitSweep(steps, result.per_step, {}, o, &result.rotating_rms_mm);
+  const bool rotating = !held_out.empty() && result.holdout_rotating_mm <= result.holdout_per_step_mm;
+  result.chosen = rotating ? "rotating" : "per-step";
+
+  LaserCalibration& laser = result.laser;
+  laser.rotating = model;
+  if (rotating) {
+    laser.first_step = model.first_step;
+    laser.rms_mm = result.rotating_rms_mm;
+  } else {
+    // Per-step planes over the crossing range; a gap in it is served by the model.
+    laser.first_step = result.per_step.front().step;
+    double sum = 0;
+    std::map<int, Eigen::Vector4d> fitted;
+    for (const auto& p : result.per_step) fitted[p.step] = p.plane, sum += p.rms_mm * p.rms_mm;
+    for (int k = laser.first_step; k <= result.per_step.back().step; ++k) {
+      Eigen::Vector4d plane = fitted.count(k) ? fitted[k] : model.PlaneAtStep(k);
+      if (plane.head<3>().dot(model.PlaneAtStep(k).head<3>()) < 0) plane = -plane;
+      laser.planes.push_back(plane);
+    }
+    laser.rms_mm = std::sqrt(sum / result.per_step.size());
+  }
+  std::ostringstream message;
+  message << result.per_step.size() << " step(s) crossed both planes; rotating model RMS " << result.rotating_rms_mm
+          << " mm; held-out steps: per-step " << result.holdout_per_step_mm << " mm, rotating "
+          << result.holdout_rotating_mm << " mm; using the " << result.chosen << " model";
+  result.message = message.str();
+  return result;
+}
+
+}  // namespace colorscan::core
