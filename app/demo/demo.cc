@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/calibration/sim_calibration.h"
 #include "app/evaluation/ground_truth.h"
 #include "app/project/project.h"
 #include "app/scan/scan_session.h"
@@ -24,6 +25,23 @@ nlohmann::json AccuracyJson(const core::SurfaceAccuracy& a) {
           {"color_rmse", a.color_rmse}};
 }
 
+// The service engineer's step before the scan: both calibration wizards on the simulated rig
+// (9 target placements for the camera, the laser swept over the target; every other step when
+// quick). The figures go into the report.
+core::Calibration CalibrateBeforeScan(hw::Rig& rig, bool quick, core::Progress& progress, nlohmann::json* report) {
+  SimCalibrationOptions options;
+  options.target = core::TwoPlaneTargetByName("drone");
+  options.laser_step_stride = quick ? 2 : 1;
+  core::Calibration calibration;
+  const core::CameraCalibrationResult camera = CalibrateCameraOnSim(rig, options, &calibration);
+  core::LaserPlaneCalibrationResult laser;
+  if (!CalibrateLaserOnSim(rig, options, progress, &calibration, &laser)) return calibration;  // cancelled: the scan stops at once
+  (*report)["calibration_figures"] = {{"camera_rms_px", camera.rms_px}, {"camera_views", camera.views.size()},
+                                      {"laser_model", laser.chosen}, {"laser_rms_mm", calibration.laser.rms_mm},
+                                      {"laser_steps_crossing_both_planes", laser.per_step.size()}};
+  return calibration;
+}
+
 }  // namespace
 
 DemoResult RunDemo(const DemoOptions& options, core::Progress& progress) {
@@ -32,22 +50,25 @@ DemoResult RunDemo(const DemoOptions& options, core::Progress& progress) {
   nlohmann::json timings;
 
   hw::Rig rig = hw::OpenRig("sim");
-  // Until the calibration workflow lands, the demo scans with the simulator's true calibration.
-  const core::Calibration calibration = rig.simulation->true_calibration();
+  nlohmann::json calibration_report;
+  const auto calibrate_start = Clock::now();
+  const core::Calibration calibration = CalibrateBeforeScan(rig, options.quick, progress, &calibration_report);
+  timings["calibrate"] = SecondsSince(calibrate_start);
   ScanOptions scan;
   scan.frames = options.quick ? 4 : 16;
   scan.project_dir = options.out_dir + "/project";
   scan.frame.step_stride = options.quick ? 2 : 1;
   const auto scan_start = Clock::now();
-  const ScanResult scanned = ScanProject(rig, calibration, "sim", "simulator truth", scan, progress);
+  const ScanResult scanned = ScanProject(rig, calibration, "sim", "measured (calibrate camera + laser)", scan, progress);
   timings["scan"] = SecondsSince(scan_start);
 
   DemoResult result;
   result.cancelled = scanned.cancelled;
   result.frames = static_cast<int>(scanned.manifest.frames.size());
   nlohmann::json report = {{"format", "colorscan-demo-report"}, {"version", 1}, {"rig", "sim"},
-                           {"calibration", "simulator truth (the measured calibration is not built yet)"},
+                           {"calibration", "measured on the simulated rig before the scan"},
                            {"frames_scanned", result.frames}, {"cancelled", scanned.cancelled}};
+  report.update(calibration_report);
   if (result.frames == 0) {
     core::WriteFileAtomically(options.out_dir + "/report.json", report.dump(2) + "\n");
     return result;

@@ -4,8 +4,9 @@
 // Bayer or mono sensor, with shot and read noise, lit by uniform diffuse light and, when the
 // laser is on, by the laser plane of the current step (Gaussian profile across the plane).
 // The pits are rendered as dark discs on the bright plane (their edge is the circle the
-// detector fits); each pixel integrates its footprint (4 x 4 samples where an edge or the laser
-// line crosses it), so centres are exact to well below the noise.
+// detector fits); each pixel integrates its footprint (16 x 16 samples where a pit's edge
+// crosses it, 4 x 4 where the laser line does), so centres are exact to well below the noise.
+// The target's plates do not shadow each other (the laser comes from the open side).
 
 #include <cstdint>
 #include <vector>
