@@ -234,8 +234,9 @@ TEST_F(CalibrationOnSim, LaserWizardWalksItsStepsAndSaves) {
   LaserWizardOptions o;
   o.target = options_.target;
   o.sweep.step_stride = 8;  // a quick pass: the figures are checked above
-  core::Calibration camera_only = calibration_;
-  camera_only.laser = core::LaserCalibration();
+  core::Calibration camera_only;  // the camera part only, as the camera wizard saves it
+  camera_only.camera = calibration_.camera;
+  camera_only.camera_from_world = calibration_.camera_from_world;
   LaserWizard wizard(*rig_, camera_only, o);
   EXPECT_THROW(wizard.Fit(), core::InputError);  // not swept yet
   core::SilentProgress progress;
