@@ -1,7 +1,5 @@
 #include "app/calibration/camera_wizard.h"
 
-#include <algorithm>
-
 #include "app/calibration/calibration_capture.h"
 #include "core/calibration/calibration_file.h"
 #include "core/calibration/target_color.h"
@@ -53,18 +51,7 @@ std::vector<core::CalibrationView> CameraWizard::Views() const {
 }
 
 double CameraWizard::coverage() const {
-  core::CameraCalibrationOptions o = options_.calibration;
-  std::vector<core::CalibrationView> views = Views();
-  if (views.empty()) return 0;
-  // The coverage figure of CalibrateCamera, without calibrating: count the cells directly.
-  std::vector<bool> cell(std::size_t(o.coverage_cells * o.coverage_cells), false);
-  for (const auto& v : views)
-    for (const auto& p : v.pixels) {
-      const int cu = std::clamp(int(p.x() / o.width_px * o.coverage_cells), 0, o.coverage_cells - 1);
-      const int cv = std::clamp(int(p.y() / o.height_px * o.coverage_cells), 0, o.coverage_cells - 1);
-      cell[std::size_t(cv * o.coverage_cells + cu)] = true;
-    }
-  return double(std::count(cell.begin(), cell.end(), true)) / double(cell.size());
+  return accepted_.empty() ? 0 : core::ImageCoverage(Views(), options_.calibration);
 }
 
 const CapturedView& CameraWizard::Capture(const std::string& name) {

@@ -10,6 +10,7 @@
 #include "core/calibration/calibration_file.h"
 #include "core/calibration/picture_files.h"
 #include "core/calibration/pit_detection.h"
+#include "core/calibration/target_color.h"
 #include "core/common/errors.h"
 #include "hardware/rig.h"
 
@@ -71,6 +72,8 @@ core::Calibration CalibrateFromImages(const CalibrateArguments& a, const core::T
   calibration.camera = result.camera;
   calibration.camera_from_world = result.camera_from_world;
   calibration.camera_rms_px = result.rms_px;
+  // The white balance from the reference photograph's plate and pits.
+  calibration.color = core::MeasureColorResponse(pictures[0], core::PixelFormat::kRgb8, detections[0], target);
   return calibration;
 }
 

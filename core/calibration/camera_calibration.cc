@@ -101,7 +101,9 @@ std::vector<std::vector<Eigen::Vector2d>> RemoveCircleBias(const std::vector<Cal
   return corrected;
 }
 
-double Coverage(const std::vector<CalibrationView>& views, const CameraCalibrationOptions& options) {
+}  // namespace
+
+double ImageCoverage(const std::vector<CalibrationView>& views, const CameraCalibrationOptions& options) {
   std::set<int> cells;
   const int n = options.coverage_cells;
   for (const auto& view : views)
@@ -112,6 +114,8 @@ double Coverage(const std::vector<CalibrationView>& views, const CameraCalibrati
     }
   return double(cells.size()) / (n * n);
 }
+
+namespace {
 
 Eigen::Isometry3d PoseFromRodrigues(const cv::Mat& rvec, const cv::Mat& tvec) {
   cv::Mat rotation;
@@ -226,7 +230,7 @@ CameraCalibrationResult CalibrateCamera(const std::vector<CalibrationView>& view
   for (int i = 0; i < 9 && i < refined.std_intrinsics.rows; ++i) result.intrinsics_std[i] = refined.std_intrinsics.at<double>(i);
   result.rms_px = refined.rms;
   result.camera_from_world = PoseFromRodrigues(refined.rvecs[0], refined.tvecs[0]);
-  result.coverage = Coverage(views, options);
+  result.coverage = ImageCoverage(views, options);
 
   std::vector<double> view_rms;
   for (std::size_t v = 0; v < views.size(); ++v) {

@@ -70,6 +70,10 @@ Eigen::Matrix<double, 3, 4> SolveProjectionLinear(const std::vector<Eigen::Vecto
 // M = K [R | t] with K upper triangular, positive focal lengths, R a rotation.
 void DecomposeProjection(const Eigen::Matrix<double, 3, 4>& m, Eigen::Matrix3d* k, Eigen::Isometry3d* camera_from_world);
 
+// The share of the picture's coverage_cells x coverage_cells cells that hold a point of some
+// view, 0..1 (higher is better: the lens distortion is pinned down only where points are).
+double ImageCoverage(const std::vector<CalibrationView>& views, const CameraCalibrationOptions& options);
+
 // The whole calibration. Throws InputError for bad options or views (too few points), and
 // RuntimeError when the refinement fails.
 CameraCalibrationResult CalibrateCamera(const std::vector<CalibrationView>& views, const CameraCalibrationOptions& options);
