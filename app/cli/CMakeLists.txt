@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
 add_executable(colorscan-cli
   main.cc
+  calibrate_command.cc
   demo_command.cc
   export_command.cc
   devices_command.cc

@@ -16,5 +16,6 @@ void AddReprocessCommand(CLI::App& app, Runner& run);
 void AddDevicesCommand(CLI::App& app, Runner& run);
 void AddCaptureCommand(CLI::App& app, Runner& run);
 void AddRigCommand(CLI::App& app, Runner& run);  // rig check
+void AddCalibrateCommand(CLI::App& app, Runner& run);
 
 }  // namespace colorscan::app::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app::cli::AddDevicesCommand(app, run);
   app::cli::AddCaptureCommand(app, run);
   app::cli::AddRigCommand(app, run);
+  app::cli::AddCalibrateCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
