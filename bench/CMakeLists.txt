@@ -4,3 +4,11 @@ find_package(benchmark REQUIRED)
 add_executable(colorscan-bench bench_main.cc bench_image.cc bench_laser_line.cc bench_triangulate.cc)
 target_link_libraries(colorscan-bench PRIVATE colorscan_hardware colorscan_core benchmark::benchmark)
 colorscan_warnings(colorscan-bench)
+
+# colorscan-bench-viewport: the 3D viewport with 5 million points (needs an X server: run it
+# under xvfb-run). A separate program so that colorscan-bench links no Qt and needs no display.
+if(COLORSCAN_BUILD_GUI)
+  add_executable(colorscan-bench-viewport bench_viewport.cc)
+  target_link_libraries(colorscan-bench-viewport PRIVATE colorscan_ui benchmark::benchmark)
+  colorscan_warnings(colorscan-bench-viewport)
+endif()

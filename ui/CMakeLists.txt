@@ -4,7 +4,7 @@
 # Qt or VTK. Qt is PUBLIC here because ui's headers are Qt classes (app/gui includes them); VTK
 # is PRIVATE and no ui header includes a VTK header, so VTK stops at this folder.
 
-find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Test)
+find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Test Concurrent)
 
 # Explicit, non-Qt components only: without COMPONENTS, Debian's VTK 9.1 also loads its Qt
 # module, which is built against Qt 5 and must never enter a Qt 6 process (design note QT6-VTK.md).
@@ -13,6 +13,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonDataModel
   CommonMath
   FiltersCore
+  IOGeometry   # vtkSTLReader: opening STL meshes
   InteractionStyle
   RenderingCore
   RenderingOpenGL2
@@ -22,6 +23,33 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 colorscan_library(colorscan_ui
   main_window.cc
   main_window.h
+  main_window_menus.cc
+  io/cloud_edit.cc
+  io/cloud_edit.h
+  io/model_loader.cc
+  io/model_loader.h
+  panels/camera_view_panel.cc
+  panels/camera_view_panel.h
+  panels/rig_panel.cc
+  panels/rig_panel.h
+  panels/scan_panel.cc
+  panels/scan_panel.h
+  panels/view_panel.cc
+  panels/view_panel.h
+  rig/device_tap.cc
+  rig/device_tap.h
+  rig/live_picture.cc
+  rig/live_picture.h
+  rig/rig_controller.cc
+  rig/rig_controller.h
+  viewport/measure_tool.cc
+  viewport/measure_tool.h
+  viewport/point_picking.cc
+  viewport/point_picking.h
+  viewport/scene_overlay.cc
+  viewport/scene_overlay.h
+  viewport/shading.cc
+  viewport/shading.h
   viewport/cloud_view.cc
   viewport/cloud_view.h
   viewport/qt_to_vtk_events.cc
@@ -33,11 +61,13 @@ set_target_properties(colorscan_ui PROPERTIES AUTOMOC ON)
 
 target_link_libraries(colorscan_ui
   PUBLIC
+    colorscan_app
     colorscan_core
     Qt6::Widgets
     Qt6::OpenGL
     Qt6::OpenGLWidgets
   PRIVATE
+    Qt6::Concurrent
     ${VTK_LIBRARIES}
 )
 

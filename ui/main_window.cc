@@ -2,21 +2,30 @@
 
 #include <exception>
 
-#include <QAction>
+#include <QCloseEvent>
+#include <QDockWidget>
 #include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QGuiApplication>
-#include <QKeySequence>
 #include <QLabel>
 #include <QLocale>
-#include <QMenu>
-#include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QStatusBar>
+#include <QThread>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include "core/io/ply.h"
-#include "ui/viewport/cloud_view.h"
+#include "ui/io/cloud_edit.h"
+#include "ui/io/model_loader.h"
+#include "ui/panels/camera_view_panel.h"
+#include "ui/panels/rig_panel.h"
+#include "ui/panels/scan_panel.h"
+#include "ui/panels/view_panel.h"
+#include "ui/rig/rig_controller.h"
+#include "ui/viewport/measure_tool.h"
+#include "ui/viewport/scene_overlay.h"
 #include "ui/viewport/vtk_viewport.h"
 
 namespace colorscan::ui {
@@ -31,45 +40,134 @@ class WaitCursor {
   WaitCursor& operator=(const WaitCursor&) = delete;
 };
 
+std::string Local(const QString& path) { return QFile::encodeName(path).toStdString(); }
+
+// A live frame with fewer points than this may not show the object yet.
+constexpr std::size_t kLiveFitPoints = 2000;
+
+// What a background job hands back: the result or the error's message.
+template <typename T>
+struct Outcome {
+  T value{};
+  QString error;
+};
+
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent)
+MainWindow::MainWindow(QWidget* parent) : MainWindow(MainWindowOptions{}, parent) {}
+
+MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent),
       viewport_(new VtkViewport(this)),
-      cloud_view_(std::make_unique<CloudView>(viewport_)) {
+      cloud_view_(std::make_unique<CloudView>(viewport_, options.cloud)),
+      overlay_(std::make_unique<SceneOverlay>(viewport_)) {
   setWindowTitle(QStringLiteral("colorscan"));
   setCentralWidget(viewport_);
+  setAcceptDrops(true);
   cloud_status_ = new QLabel(tr("No cloud"), this);
   statusBar()->addPermanentWidget(cloud_status_);
+
+  // The rig's own thread: every device call runs there (rig_controller.h).
+  rig_thread_ = new QThread(this);
+  rig_thread_->setObjectName(QStringLiteral("rig"));
+  controller_ = new RigController;
+  controller_->moveToThread(rig_thread_);
+  // Runs in the rig thread just before it ends: laser off, rig closed, in the thread that
+  // owns the devices and the alignment timer.
+  connect(rig_thread_, &QThread::finished, controller_, [c = controller_] { c->Shutdown(); },
+          Qt::DirectConnection);
+  rig_thread_->start();
+
+  measure_tool_ = new MeasureTool(viewport_, cloud_view_.get(), overlay_.get(), this);
+  CreateDocks();
   CreateMenus();
-  resize(1024, 768);
+  ConnectController();
+  resize(1280, 860);
+  RestoreSettings();
+  if (!options.rig_spec.isEmpty()) {
+    QMetaObject::invokeMethod(controller_, [c = controller_, spec = options.rig_spec] { c->OpenRig(spec); },
+                              Qt::QueuedConnection);
+  }
 }
 
-// cloud_view_ goes first, while the viewport it draws into (a child widget, deleted by
-// ~QWidget afterwards) still exists.
-MainWindow::~MainWindow() = default;
-
-void MainWindow::CreateMenus() {
-  QMenu* file_menu = menuBar()->addMenu(tr("&File"));
-  QAction* open = file_menu->addAction(tr("&Open..."), this, &MainWindow::ChooseAndOpenFile);
-  open->setShortcut(QKeySequence::Open);
-  file_menu->addSeparator();
-  QAction* quit = file_menu->addAction(tr("&Quit"), this, &QWidget::close);
-  quit->setShortcut(QKeySequence::Quit);
+// The rig thread stops first (a running scan is cancelled at its next step, the laser goes
+// off), then the views go while the viewport they draw into still exists.
+MainWindow::~MainWindow() {
+  controller_->RequestCancel();
+  rig_thread_->quit();
+  rig_thread_->wait();
+  delete controller_;
+  measure_tool_->SetEnabled(false);
+  overlay_.reset();
+  cloud_view_.reset();
 }
 
-void MainWindow::ChooseAndOpenFile() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open point cloud"), QString(),
-                                                    tr("PLY files (*.ply);;All files (*)"));
-  if (!path.isEmpty()) OpenFile(path);
+void MainWindow::CreateDocks() {
+  auto add_dock = [this](QWidget* panel, const QString& title, const QString& name,
+                         Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(name);  // QSettings keeps the layout by these names
+    dock->setWidget(panel);
+    addDockWidget(area, dock);
+    return dock;
+  };
+  rig_panel_ = new RigPanel(controller_, this);
+  camera_view_ = new CameraViewPanel(this);
+  scan_panel_ = new ScanPanel(controller_, this);
+  view_panel_ = new ViewPanel(viewport_, cloud_view_.get(), overlay_.get(), this);
+  add_dock(rig_panel_, tr("Rig"), QStringLiteral("rig_dock"), Qt::LeftDockWidgetArea);
+  add_dock(camera_view_, tr("Camera"), QStringLiteral("camera_dock"), Qt::LeftDockWidgetArea);
+  QDockWidget* scan = add_dock(scan_panel_, tr("Scan"), QStringLiteral("scan_dock"), Qt::RightDockWidgetArea);
+  QDockWidget* view = add_dock(view_panel_, tr("View"), QStringLiteral("view_dock"), Qt::RightDockWidgetArea);
+  tabifyDockWidget(scan, view);
+  scan->raise();
+  connect(measure_tool_, &MeasureTool::measured, view_panel_, &ViewPanel::SetMeasureText);
+  connect(measure_tool_, &MeasureTool::measured, this, [this](const QString& text) {
+    statusBar()->showMessage(text);
+  });
+  connect(view_panel_, &ViewPanel::cropRequested, this, &MainWindow::CropToClipBox);
+}
+
+void MainWindow::ConnectController() {
+  connect(controller_, &RigController::stateChanged, rig_panel_, &RigPanel::ShowState);
+  connect(controller_, &RigController::stateChanged, scan_panel_, &ScanPanel::OnState);
+  connect(controller_, &RigController::pictureTaken, camera_view_, &CameraViewPanel::ShowPicture);
+  connect(controller_, &RigController::pictureTaken, scan_panel_, &ScanPanel::OnPicture);
+  connect(controller_, &RigController::scanProgress, scan_panel_, &ScanPanel::OnProgress);
+  connect(controller_, &RigController::frameScanned, scan_panel_, &ScanPanel::OnFrameScanned);
+  connect(controller_, &RigController::scanFinished, scan_panel_, &ScanPanel::OnFinished);
+  connect(controller_, &RigController::failed, scan_panel_, &ScanPanel::OnFailed);
+  connect(controller_, &RigController::failed, this, &MainWindow::ShowError);
+  connect(controller_, &RigController::livePoints, this,
+          [this](const SharedCloud& cloud, int frame_index) {
+            // The camera follows a new frame until it has enough points to frame the
+            // object (the first laser pictures may miss it); then it is the user's.
+            const bool fit = frame_index != live_frame_shown_ || live_points_fitted_ < kLiveFitPoints;
+            if (frame_index != live_frame_shown_) live_points_fitted_ = 0;
+            live_frame_shown_ = frame_index;
+            if (fit) live_points_fitted_ = cloud->size();
+            cloud_view_->Show(*cloud, ShowOptions{.fit_camera = fit});
+            view_panel_->CloudChanged();
+            cloud_status_->setText(tr("%1 points \u2014 scanning frame %2")
+                                       .arg(QLocale().toString(static_cast<qulonglong>(cloud->size())))
+                                       .arg(frame_index));
+          });
+  connect(scan_panel_, &ScanPanel::scanStarted, this, [this] { live_frame_shown_ = -1; });
+  connect(scan_panel_, &ScanPanel::framesToShowChanged, this, &MainWindow::ShowProjectFrames);
+  connect(controller_, &RigController::stateChanged, this, [this](const RigState& state) {
+    // Said once, when a rig is opened, not over every later message.
+    if (state.open && state.name != rig_announced_) {
+      rig_announced_ = state.name;
+      statusBar()->showMessage(tr("Rig %1 ready").arg(state.name), 5000);
+    }
+  });
 }
 
 bool MainWindow::OpenFile(const QString& path) {
   try {
     const WaitCursor wait_cursor;
-    // The file system's encoding of the name, not necessarily UTF-8.
-    const core::PointCloud cloud = core::ReadPly(QFile::encodeName(path).toStdString());
-    ShowCloud(cloud, QFileInfo(path).fileName());
+    ShowModel(LoadModel(Local(path)), /*fit_camera=*/true);
+    AddRecentFile(path);
     return true;
   } catch (const std::exception& error) {
     // core::InputError (a missing or malformed file) is the expected case; anything else
@@ -79,16 +177,139 @@ bool MainWindow::OpenFile(const QString& path) {
   }
 }
 
-void MainWindow::ShowCloud(const core::PointCloud& cloud, const QString& source_name) {
-  cloud_view_->Show(cloud);
-  const QLocale locale;
-  QString text = tr("%1 points").arg(locale.toString(static_cast<qulonglong>(cloud.size())));
-  if (cloud.has_faces()) {
-    text += tr(", %1 triangles").arg(locale.toString(static_cast<qulonglong>(cloud.faces.size())));
+void MainWindow::OpenFileInBackground(const QString& path) {
+  JobStarted(tr("Reading %1...").arg(QFileInfo(path).fileName()));
+  auto* watcher = new QFutureWatcher<Outcome<LoadedModel>>(this);
+  connect(watcher, &QFutureWatcher<Outcome<LoadedModel>>::finished, this, [this, watcher, path] {
+    const Outcome<LoadedModel> outcome = watcher->result();
+    watcher->deleteLater();
+    JobEnded();
+    bool ok = outcome.error.isEmpty();
+    if (ok) {
+      try {
+        ShowModel(outcome.value, true);
+        AddRecentFile(path);
+      } catch (const std::exception& error) {
+        ok = false;
+        ReportOpenError(path, QString::fromStdString(error.what()));
+      }
+    } else {
+      ReportOpenError(path, outcome.error);
+    }
+    emit loadFinished(ok);
+  });
+  watcher->setFuture(QtConcurrent::run([file = Local(path)] {
+    Outcome<LoadedModel> outcome;
+    try {
+      outcome.value = LoadModel(file);
+    } catch (const std::exception& error) {
+      outcome.error = QString::fromStdString(error.what());
+    }
+    return outcome;
+  }));
+}
+
+void MainWindow::ShowProjectFrames(const QString& project_dir, const QVector<int>& frames) {
+  if (frames.isEmpty()) {
+    cloud_view_->Clear();
+    view_panel_->CloudChanged();
+    cloud_status_->setText(tr("No frame shown"));
+    return;
   }
-  cloud_status_->setText(text + QStringLiteral(" \u2014 ") + source_name);
-  setWindowTitle(source_name + QStringLiteral(" \u2014 colorscan"));
+  JobStarted(tr("Reading %1 frames...").arg(frames.size()));
+  auto* watcher = new QFutureWatcher<Outcome<LoadedModel>>(this);
+  connect(watcher, &QFutureWatcher<Outcome<LoadedModel>>::finished, this, [this, watcher, project_dir] {
+    const Outcome<LoadedModel> outcome = watcher->result();
+    watcher->deleteLater();
+    JobEnded();
+    if (outcome.error.isEmpty()) {
+      ShowModel(outcome.value, /*fit_camera=*/true);
+    } else {
+      ReportOpenError(project_dir, outcome.error);
+    }
+    emit loadFinished(outcome.error.isEmpty());
+  });
+  std::vector<int> wanted(frames.begin(), frames.end());
+  watcher->setFuture(QtConcurrent::run([dir = Local(project_dir), wanted] {
+    Outcome<LoadedModel> outcome;
+    try {
+      outcome.value = LoadModel(dir, wanted);
+    } catch (const std::exception& error) {
+      outcome.error = QString::fromStdString(error.what());
+    }
+    return outcome;
+  }));
+}
+
+void MainWindow::ShowModel(const LoadedModel& model, bool fit_camera) {
+  cloud_view_->Show(model.cloud, ShowOptions{.fit_camera = fit_camera,
+                                             .frame_of_point = model.frame_of_point});
+  measure_tool_->Clear();
+  view_panel_->CloudChanged();
+  const QLocale locale;
+  const QString name = QString::fromStdString(model.name);
+  QString text = tr("%1 points").arg(locale.toString(static_cast<qulonglong>(model.cloud.size())));
+  if (model.cloud.has_faces()) {
+    text += tr(", %1 triangles").arg(locale.toString(static_cast<qulonglong>(model.cloud.faces.size())));
+  }
+  if (!model.frame_files.empty()) text += tr(", %1 frames").arg(model.frame_files.size());
+  cloud_status_->setText(text + QStringLiteral(" \u2014 ") + name);
+  setWindowTitle(name + QStringLiteral(" \u2014 colorscan"));
   statusBar()->clearMessage();
+}
+
+void MainWindow::ShowCloud(const core::PointCloud& cloud, const QString& source_name) {
+  LoadedModel model;
+  model.cloud = cloud;
+  model.name = source_name.toStdString();
+  ShowModel(model, true);
+}
+
+void MainWindow::ExportInBackground(const QString& path) {
+  JobStarted(tr("Writing %1...").arg(QFileInfo(path).fileName()));
+  auto* watcher = new QFutureWatcher<QString>(this);
+  connect(watcher, &QFutureWatcher<QString>::finished, this, [this, watcher, path] {
+    const QString error = watcher->result();
+    watcher->deleteLater();
+    JobEnded();
+    if (error.isEmpty()) {
+      statusBar()->showMessage(tr("Exported %1").arg(path));
+    } else {
+      ShowError(tr("Export"), error);
+    }
+    emit exportFinished(error.isEmpty());
+  });
+  // A copy: the user may crop or open another model while it is written.
+  watcher->setFuture(QtConcurrent::run([file = Local(path), cloud = cloud_view_->cloud()] {
+    try {
+      core::WritePly(file, cloud);
+      return QString();
+    } catch (const std::exception& error) {
+      return QString::fromStdString(error.what());
+    }
+  }));
+}
+
+void MainWindow::CropToClipBox() {
+  const ClipBox clip = cloud_view_->clip_box();
+  if (!clip.enabled) {
+    ShowError(tr("Crop"), tr("turn the clipping box on first; the crop keeps what is inside it"));
+    return;
+  }
+  const EditedCloud kept = CropToBox(cloud_view_->cloud(), cloud_view_->frame_of_point(), clip.box_mm);
+  cloud_view_->Show(kept.cloud, ShowOptions{.fit_camera = false, .frame_of_point = kept.frame_of_point});
+  measure_tool_->Clear();
+  statusBar()->showMessage(tr("Cropped to %1 points").arg(QLocale().toString(static_cast<qulonglong>(kept.cloud.size()))));
+  cloud_status_->setText(tr("%1 points (cropped)").arg(QLocale().toString(static_cast<qulonglong>(kept.cloud.size()))));
+}
+
+void MainWindow::SaveScreenshot(const QString& path) {
+  try {
+    viewport_->SaveScreenshot(path);
+    statusBar()->showMessage(tr("Saved %1").arg(path));
+  } catch (const std::exception& error) {
+    ShowError(tr("Screenshot"), QString::fromStdString(error.what()));
+  }
 }
 
 QString MainWindow::cloud_status_text() const { return cloud_status_->text(); }
@@ -103,6 +324,39 @@ void MainWindow::ReportOpenError(const QString& path, const QString& message) {
   box->setInformativeText(message);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
+}
+
+void MainWindow::ShowError(const QString& what, const QString& message) {
+  statusBar()->showMessage(tr("%1 failed: %2").arg(what, message));
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("%1 failed").arg(what),
+                              tr("%1 failed.").arg(what), QMessageBox::Ok, this);
+  box->setObjectName(QStringLiteral("error_box"));
+  box->setInformativeText(message);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::JobStarted(const QString& text) {
+  ++background_jobs_;
+  statusBar()->showMessage(text);
+}
+
+void MainWindow::JobEnded() { --background_jobs_; }
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  SaveSettings();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const QList<QUrl> urls = event->mimeData()->urls();
+  if (urls.isEmpty() || !urls.front().isLocalFile()) return;
+  OpenFileInBackground(urls.front().toLocalFile());
+  event->acceptProposedAction();
 }
 
 }  // namespace colorscan::ui

@@ -1,52 +1,129 @@
 #pragma once
-// The workstation's main window: the 3D viewport in the centre, the File menu, and a status
-// bar with the shown cloud's point count and file name. It only wires panels together; the
-// work is done by the panels (ui/viewport/...) and by core.
+// The workstation's main window: the 3D viewport in the centre; dockable panels for the rig
+// (manual controls, laser alignment), the live camera view, the scan (frames, progress) and
+// the view (shading, clipping); menus, a toolbar, shortcuts, the status bar, recent files and
+// settings (QSettings). It only wires panels together; the work is done by the panels, by the
+// RigController's thread (devices, scans) and by background jobs (reading, writing files).
 
 #include <memory>
 
 #include <QMainWindow>
 #include <QString>
+#include <QStringList>
+#include <QVector>
 
 #include "core/geometry/point_cloud.h"
+#include "ui/viewport/cloud_view.h"
 
 class QLabel;
+class QMenu;
+class QThread;
 
 namespace colorscan::ui {
 
-class CloudView;
+class CameraViewPanel;
+class MeasureTool;
+class RigController;
+class RigPanel;
+class ScanPanel;
+class SceneOverlay;
+class ViewPanel;
 class VtkViewport;
+struct LoadedModel;
+
+struct MainWindowOptions {
+  // The rig to open at start ("sim", "sim:ideal", a rig JSON file); empty: none.
+  QString rig_spec;
+  CloudViewOptions cloud;
+};
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  explicit MainWindow(const MainWindowOptions& options, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // Reads the PLY file at `path` and shows it. On a bad file the shown cloud stays as it was,
-  // the error is shown in a (non-blocking) message box and in the status bar, and false is
-  // returned.
+  // Reads the file (PLY, OBJ, STL) or project folder at `path` and shows it, waiting for it
+  // (scripts and tests). On a bad file the shown cloud stays as it was, the error is shown in
+  // a (non-blocking) message box and in the status bar, and false is returned.
   bool OpenFile(const QString& path);
+  // The same off the GUI thread (the File menu, recent files, drag and drop); the window
+  // keeps running while it reads. loadFinished(ok) tells when it is done.
+  void OpenFileInBackground(const QString& path);
 
   // Shows a cloud read elsewhere (e.g. by main() before the window existed); `source_name`
   // is what the status bar and title call it.
   void ShowCloud(const core::PointCloud& cloud, const QString& source_name);
+  // Shows what LoadModel read (a project's frames keep their frame numbers).
+  void ShowModel(const LoadedModel& model, bool fit_camera = true);
+
+  // Writes the shown cloud (after any crop) as binary PLY, off the GUI thread;
+  // exportFinished(ok) tells when it is done. Nothing is overwritten on failure.
+  void ExportInBackground(const QString& path);
+  // Keeps only the points inside the clipping box.
+  void CropToClipBox();
+  void SaveScreenshot(const QString& path);
 
   VtkViewport* viewport() const { return viewport_; }
   const CloudView& cloud_view() const { return *cloud_view_; }
+  CloudView& cloud_view() { return *cloud_view_; }
+  RigController* controller() const { return controller_; }
+  RigPanel* rig_panel() const { return rig_panel_; }
+  ScanPanel* scan_panel() const { return scan_panel_; }
+  CameraViewPanel* camera_view() const { return camera_view_; }
+  ViewPanel* view_panel() const { return view_panel_; }
+  MeasureTool* measure_tool() const { return measure_tool_; }
+  QStringList recent_files() const;
 
   // The permanent status text, e.g. "12,345 points — bunny.ply".
   QString cloud_status_text() const;
+  bool busy() const { return background_jobs_ > 0; }
+
+ signals:
+  void loadFinished(bool ok);
+  void exportFinished(bool ok);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
+  void CreateDocks();
   void CreateMenus();
+  void CreateViewMenu(QMenu* menu);
+  void ConnectController();
   void ChooseAndOpenFile();
+  void ChooseAndExport();
+  void ChooseAndSaveScreenshot();
+  void ShowProjectFrames(const QString& project_dir, const QVector<int>& frames);
   void ReportOpenError(const QString& path, const QString& message);
+  void ShowError(const QString& what, const QString& message);
+  void AddRecentFile(const QString& path);
+  void RebuildRecentMenu();
+  void RestoreSettings();
+  void SaveSettings() const;
+  void JobStarted(const QString& text);
+  void JobEnded();
 
   VtkViewport* viewport_ = nullptr;           // owned by Qt (the central widget)
   std::unique_ptr<CloudView> cloud_view_;     // lives inside viewport_'s scene
+  std::unique_ptr<SceneOverlay> overlay_;     // likewise
   QLabel* cloud_status_ = nullptr;            // owned by the status bar
+  QThread* rig_thread_ = nullptr;
+  RigController* controller_ = nullptr;       // lives in rig_thread_, deleted after it ends
+  RigPanel* rig_panel_ = nullptr;
+  ScanPanel* scan_panel_ = nullptr;
+  CameraViewPanel* camera_view_ = nullptr;
+  ViewPanel* view_panel_ = nullptr;
+  MeasureTool* measure_tool_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  int background_jobs_ = 0;
+  int live_frame_shown_ = -1;
+  std::size_t live_points_fitted_ = 0;  // size of the live cloud the camera was last fitted to
+  QString rig_announced_;
 };
 
 }  // namespace colorscan::ui

@@ -1,4 +1,5 @@
-// colorscan [FILE.ply]: the workstation. Opens the main window, showing FILE if given.
+// colorscan [FILE.ply|FILE.obj|FILE.stl|PROJECT] [--rig RIG]: the workstation. Opens the main
+// window on a rig (the simulated one unless told otherwise), showing FILE if given.
 //
 // The arguments (and FILE) are checked before QApplication exists, so that --help and a bad
 // file work without a display and fail with a message and exit status 2 (docs/errors.md:
@@ -14,7 +15,9 @@
 #include <QFileInfo>
 
 #include "core/common/errors.h"
-#include "core/io/ply.h"
+#include <QSettings>
+
+#include "ui/io/model_loader.h"
 #include "ui/main_window.h"
 #include "ui/viewport/vtk_viewport.h"
 
@@ -25,23 +28,27 @@ using colorscan::core::InputError;
 constexpr int kExitFailure = 1;  // the work could not be done
 constexpr int kExitUsage = 2;    // bad usage or an unreadable input file
 
-constexpr const char* kUsage = R"(Usage: colorscan [FILE.ply]
+constexpr const char* kUsage = R"(Usage: colorscan [FILE.ply|FILE.obj|FILE.stl|PROJECT] [--rig RIG]
 
-The colorscan workstation: shows colored point clouds and meshes in a 3D view.
+The colorscan workstation: scans on a rig, shows colored point clouds and meshes in a 3D view.
 
 Arguments:
-  FILE.ply     a PLY file (binary or ASCII) to open at start
+  FILE         a PLY (binary or ASCII), OBJ or STL file, or a project folder, to open at start
+  --rig RIG    the rig: sim (the default), sim:ideal, or a rig JSON file; the last one used
+               is remembered
   -h, --help   print this help and exit
   --version    print the version and exit
 
 In the 3D view: left drag rotates, Shift + left drag or middle drag pans,
-the wheel or right drag zooms, r fits the camera to the cloud.
+the wheel or right drag zooms, r fits the camera to the cloud; with Measure (M) on,
+a click picks a point and a second click measures the distance.
 
 Exit status: 0 when the window was closed, 2 on bad usage or an unreadable FILE.
 )";
 
 struct Options {
   std::optional<std::string> file;
+  std::optional<std::string> rig;
   bool help = false;
   bool version = false;
 };
@@ -55,6 +62,9 @@ Options ParseArguments(int argc, char** argv) {
       options.help = true;
     } else if (arg == "--version") {
       options.version = true;
+    } else if (arg == "--rig") {
+      if (i + 1 >= argc) throw InputError("--rig needs a value (sim, sim:ideal or a rig JSON file)");
+      options.rig = argv[++i];
     } else if (arg.starts_with('-')) {
       throw InputError("unknown option '" + arg + "'");
     } else if (options.file) {
@@ -68,15 +78,23 @@ Options ParseArguments(int argc, char** argv) {
 }
 
 int RunWindow(int argc, char** argv, const Options& options,
-              const std::optional<colorscan::core::PointCloud>& cloud) {
+              const std::optional<colorscan::ui::LoadedModel>& model) {
   colorscan::ui::VtkViewport::SetDefaultSurfaceFormat();  // before QApplication
   QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("colorscan"));
   QApplication::setApplicationName(QStringLiteral("colorscan"));
   QApplication::setApplicationVersion(QStringLiteral(COLORSCAN_VERSION));
 
-  colorscan::ui::MainWindow window;
-  if (cloud) {
-    window.ShowCloud(*cloud, QFileInfo(QFile::decodeName(options.file->c_str())).fileName());
+  // The rig: --rig, else the one used last time, else the simulated rig.
+  QSettings settings;
+  colorscan::ui::MainWindowOptions window_options;
+  window_options.rig_spec = options.rig ? QString::fromStdString(*options.rig)
+                                        : settings.value(QStringLiteral("rig/spec"), QStringLiteral("sim")).toString();
+  settings.setValue(QStringLiteral("rig/spec"), window_options.rig_spec);
+
+  colorscan::ui::MainWindow window(window_options);
+  if (model) {
+    window.ShowModel(*model);
   }
   window.show();
   return QApplication::exec();
@@ -101,9 +119,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    std::optional<colorscan::core::PointCloud> cloud;
-    if (options.file) cloud = colorscan::core::ReadPly(*options.file);
-    return RunWindow(argc, argv, options, cloud);
+    std::optional<colorscan::ui::LoadedModel> model;
+    if (options.file) model = colorscan::ui::LoadModel(*options.file);
+    return RunWindow(argc, argv, options, model);
   } catch (const InputError& error) {
     std::cerr << "colorscan: " << error.what() << "\n";
     return kExitUsage;

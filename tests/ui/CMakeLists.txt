@@ -9,10 +9,23 @@ add_executable(test_ui
   pixel_census.h
   test_cloud_view.cc
   test_main.cc
+  test_point_picking.cc
   test_viewport.cc
+  test_viewport_tools.cc
 )
 target_link_libraries(test_ui PRIVATE colorscan_ui colorscan_core Qt6::Test GTest::gtest)
 colorscan_warnings(test_ui)
+
+# The workstation on the simulated rig (scans, alignment mode, live view): run once, not
+# again at device pixel ratio 2 (the scan costs more than the picture checks gain).
+add_executable(test_ui_rig
+  pixel_census.cc
+  pixel_census.h
+  test_main.cc
+  test_rig_window.cc
+)
+target_link_libraries(test_ui_rig PRIVATE colorscan_ui colorscan_core Qt6::Test GTest::gtest)
+colorscan_warnings(test_ui_rig)
 
 set(colorscan_xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
 add_test(NAME test_ui COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui>)
@@ -22,4 +35,5 @@ add_test(NAME test_ui.dpr2 COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui>)
 set_tests_properties(test_ui.dpr2 PROPERTIES ENVIRONMENT "QT_SCALE_FACTOR=2")
 # xvfb-run -a picks a free display number, but two starting at the same moment can pick the
 # same one: tests that start an X server share the "xvfb" lock (ctest -j runs them in turn).
-set_tests_properties(test_ui test_ui.dpr2 PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb)
+add_test(NAME test_ui_rig COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_rig>)
+set_tests_properties(test_ui test_ui.dpr2 test_ui_rig PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb)

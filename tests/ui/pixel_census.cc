@@ -76,4 +76,10 @@ void SaveForInspection(const QImage& image) {
   image.save(QString("%1/%2_%3.png").arg(QString::fromLocal8Bit(dir), test->name()).arg(++serial));
 }
 
+void SaveWindowShot(QWidget& window, const QString& name) {
+  const QByteArray dir = qgetenv("COLORSCAN_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  window.grab().save(QString("%1/%2.png").arg(QString::fromLocal8Bit(dir), name));
+}
+
 }  // namespace colorscan::ui::test

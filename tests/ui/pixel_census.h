@@ -5,6 +5,8 @@
 #include <QColor>
 #include <QImage>
 #include <QRect>
+#include <QString>
+#include <QWidget>
 
 #include "core/geometry/point_cloud.h"
 
@@ -46,5 +48,9 @@ long CountDifferentPixels(const QImage& a, const QImage& b);
 // With COLORSCAN_TEST_IMAGE_DIR set, saves `image` there as <test name>_<n>.png, to look at
 // when a test fails. Does nothing otherwise.
 void SaveForInspection(const QImage& image);
+
+// With COLORSCAN_SCREENSHOT_DIR set, saves a picture of the whole `window` there as
+// <name>.png (the screenshots of docs/images are made this way). Does nothing otherwise.
+void SaveWindowShot(QWidget& window, const QString& name);
 
 }  // namespace colorscan::ui::test

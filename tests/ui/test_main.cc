@@ -2,6 +2,7 @@
 // the first widget exists.
 
 #include <QApplication>
+#include <QStandardPaths>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,10 @@
 int main(int argc, char** argv) {
   colorscan::ui::VtkViewport::SetDefaultSurfaceFormat();  // before QApplication
   ::testing::InitGoogleTest(&argc, argv);
+  // Settings (recent files, window layout) go to a test location, not the user's.
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication::setOrganizationName(QStringLiteral("colorscan-tests"));
+  QApplication::setApplicationName(QStringLiteral("test_ui"));
   QApplication app(argc, argv);
   return RUN_ALL_TESTS();
 }

@@ -7,6 +7,7 @@
 // they fail when nothing (or something wrong) is drawn.
 
 #include <QApplication>
+#include <QDir>
 #include <QFile>
 #include <QLocale>
 #include <QMessageBox>
@@ -18,8 +19,11 @@
 
 #include <gtest/gtest.h>
 
+#include <QSignalSpy>
+
 #include "core/io/ply.h"
 #include "tests/ui/pixel_census.h"
+#include "ui/panels/view_panel.h"
 #include "ui/main_window.h"
 #include "ui/viewport/cloud_view.h"
 #include "ui/viewport/vtk_viewport.h"
@@ -201,6 +205,93 @@ TEST_F(MainWindowTest, WheelZoomsIn) {
   EXPECT_GT(red_after.height(), 1.2 * red_before.height());
 }
 
+TEST_F(MainWindowTest, OpensObjAndStlMeshes) {
+  // One unit square of two triangles, red vertices in the OBJ; the STL has no colors.
+  const QString obj = WriteText("square.obj",
+                                "v 0 0 0 1 0 0\nv 1 0 0 1 0 0\nv 1 1 0 1 0 0\nv 0 1 0 1 0 0\n"
+                                "f 1 2 3\nf 1 3 4\n");
+  ASSERT_TRUE(window_.OpenFile(obj));
+  EXPECT_EQ(window_.cloud_view().point_count(), 4u);
+  EXPECT_EQ(window_.cloud_view().face_count(), 2u);
+  const QImage image = Grab();
+  // Fitted, the square fills about half of the view's shorter side squared.
+  const double side = std::min(image.width(), image.height());
+  EXPECT_GT(Count(image, Pixel::kRed, image.rect()).count, 0.3 * side * side);
+
+  const QString stl = WriteText("square.stl",
+                                "solid square\n"
+                                "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
+                                "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\n"
+                                "endsolid square\n");
+  ASSERT_TRUE(window_.OpenFile(stl));
+  EXPECT_EQ(window_.cloud_view().point_count(), 4u);  // the shared corners merged
+  EXPECT_EQ(window_.cloud_view().face_count(), 2u);
+  EXPECT_TRUE(window_.cloud_status_text().contains("square.stl"));
+}
+
+TEST_F(MainWindowTest, CorruptStlAndProjectAreNamedInTheErrorMessage) {
+  ASSERT_TRUE(window_.OpenFile(WriteCloud("squares.ply", TwoSquares(kRed, kGreen))));
+  EXPECT_FALSE(window_.OpenFile(WriteText("broken.stl", "solid nothing here\n")));
+  auto* box = window_.findChild<QMessageBox*>("open_error_box");
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(box->informativeText().contains("broken.stl"));
+  box->close();
+  QApplication::processEvents();
+  QDir(dir_.path()).mkdir("project");
+  WriteText("project/project.json", "{ \"format\": 12 ");
+  EXPECT_FALSE(window_.OpenFile(dir_.filePath("project")));
+  EXPECT_TRUE(window_.statusBar()->currentMessage().contains("project"));
+  EXPECT_FALSE(window_.OpenFile(WriteText("notes.txt", "hello")));
+  EXPECT_TRUE(window_.statusBar()->currentMessage().contains("unknown kind of file"));
+  // The cloud shown before is still there.
+  EXPECT_EQ(window_.cloud_view().point_count(), 2u * kPointsPerSide * kPointsPerSide);
+}
+
+TEST_F(MainWindowTest, ResizingKeepsTheSceneFittedAndFilled) {
+  ASSERT_TRUE(window_.OpenFile(WriteCloud("squares.ply", TwoSquares(kRed, kGreen))));
+  window_.resize(1000, 700);
+  QApplication::processEvents();
+  const QImage image = Grab();
+  const qreal ratio = window_.viewport()->devicePixelRatioF();
+  EXPECT_EQ(image.width(), qRound(window_.viewport()->width() * ratio));
+  EXPECT_EQ(image.height(), qRound(window_.viewport()->height() * ratio));
+  const Census red = Count(image, Pixel::kRed, image.rect());
+  const Census green = Count(image, Pixel::kGreen, image.rect());
+  ASSERT_GT(red.count, 0);
+  ASSERT_GT(green.count, 0);
+  // Still symmetric about the centre of the (new) view.
+  EXPECT_NEAR(red.mean_x + green.mean_x, image.width(), 0.02 * image.width());
+  EXPECT_NEAR(red.mean_y, 0.5 * image.height(), 0.02 * image.height());
+}
+
+TEST_F(MainWindowTest, CropAndExportWriteOnlyWhatIsInsideTheBox) {
+  ASSERT_TRUE(window_.OpenFile(WriteCloud("squares.ply", TwoSquares(kRed, kGreen))));
+  window_.view_panel()->SetClipRange(0, -5, 0);  // x from -5 to 0: the red square only
+  window_.view_panel()->SetClipRange(1, -5, 5);
+  window_.view_panel()->SetClipRange(2, -1, 1);
+  window_.view_panel()->SetClipEnabled(true);
+  window_.CropToClipBox();
+  EXPECT_EQ(window_.cloud_view().point_count(), std::size_t(kPointsPerSide * kPointsPerSide));
+  QSignalSpy exported(&window_, &MainWindow::exportFinished);
+  const QString out = dir_.filePath("cropped.ply");
+  window_.ExportInBackground(out);
+  ASSERT_TRUE(exported.wait(30000));
+  EXPECT_TRUE(exported.front().at(0).toBool());
+  const core::PointCloud back = core::ReadPly(out.toStdString());
+  ASSERT_EQ(back.size(), std::size_t(kPointsPerSide * kPointsPerSide));
+  for (const core::Rgb8& color : back.colors) ASSERT_EQ(color, kRed);
+}
+
+TEST_F(MainWindowTest, OpeningInTheBackgroundLeavesTheWindowResponsive) {
+  QSignalSpy loaded(&window_, &MainWindow::loadFinished);
+  window_.OpenFileInBackground(WriteCloud("squares.ply", TwoSquares(kRed, kGreen)));
+  EXPECT_TRUE(window_.busy());
+  ASSERT_TRUE(loaded.wait(30000));
+  EXPECT_TRUE(loaded.front().at(0).toBool());
+  EXPECT_FALSE(window_.busy());
+  EXPECT_EQ(window_.cloud_view().point_count(), 2u * kPointsPerSide * kPointsPerSide);
+  EXPECT_TRUE(window_.recent_files().front().endsWith("squares.ply"));
+}
 
 }  // namespace
 }  // namespace colorscan::ui

@@ -1,13 +1,18 @@
 #include "ui/viewport/cloud_view.h"
 
+#include <algorithm>
 #include <numeric>
+#include <random>
 #include <vector>
 
 #include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
+#include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -18,17 +23,19 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "core/common/errors.h"
-#include "ui/viewport/vtk_viewport.h"
+#include "ui/viewport/point_picking.h"
+#include "ui/viewport/shading.h"
 
 namespace colorscan::ui {
 namespace {
 
 constexpr float kMinPointSizePx = 1.0f;
 constexpr float kMaxPointSizePx = 64.0f;
+constexpr std::size_t kMinPointsPerPass = 1000;
 
 // VTK reads past the end of its arrays on a bad index, so the cloud's contract (each optional
 // attribute empty or one per point, faces index existing points) is checked before the copy.
-void CheckCloud(const core::PointCloud& cloud) {
+void CheckCloud(const core::PointCloud& cloud, const std::vector<std::uint16_t>& frames) {
   const std::size_t n = cloud.size();
   auto check_size = [n](std::size_t size, const char* what) {
     if (size != 0 && size != n) {
@@ -38,6 +45,8 @@ void CheckCloud(const core::PointCloud& cloud) {
   };
   check_size(cloud.colors.size(), "colors");
   check_size(cloud.normals.size(), "normals");
+  check_size(cloud.curvature.size(), "curvatures");
+  check_size(frames.size(), "frame numbers");
   for (std::size_t f = 0; f < cloud.faces.size(); ++f) {
     for (const std::int32_t index : cloud.faces[f]) {
       if (index < 0 || static_cast<std::size_t>(index) >= n) {
@@ -47,36 +56,6 @@ void CheckCloud(const core::PointCloud& cloud) {
       }
     }
   }
-}
-
-// Three floats per point, in the layout VTK wants (x0 y0 z0 x1 ...).
-vtkSmartPointer<vtkFloatArray> MakeVectorArray(const std::vector<Eigen::Vector3f>& vectors,
-                                               const char* name) {
-  auto array = vtkSmartPointer<vtkFloatArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(vectors.size()));
-  float* out = array->GetPointer(0);
-  for (const Eigen::Vector3f& v : vectors) {
-    *out++ = v.x();
-    *out++ = v.y();
-    *out++ = v.z();
-  }
-  return array;
-}
-
-vtkSmartPointer<vtkUnsignedCharArray> MakeColorArray(const std::vector<core::Rgb8>& colors) {
-  auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  array->SetName("rgb");
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(colors.size()));
-  unsigned char* out = array->GetPointer(0);
-  for (const core::Rgb8& rgb : colors) {
-    *out++ = rgb[0];
-    *out++ = rgb[1];
-    *out++ = rgb[2];
-  }
-  return array;
 }
 
 // One vertex cell per point: vtkPolyDataMapper draws only cells, never bare points.
@@ -102,6 +81,18 @@ vtkSmartPointer<vtkCellArray> MakeTriangleCells(
   return cells;
 }
 
+// The drawing order: random for a plain cloud, so that every pass is a uniform sample of the
+// whole shape; the file's order for a mesh, whose faces index it (a mesh is one pass).
+std::vector<std::size_t> DrawingOrder(const core::PointCloud& cloud) {
+  std::vector<std::size_t> order(cloud.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (!cloud.has_faces()) {
+    std::mt19937 random(20261212u);  // fixed: the same cloud always draws the same way
+    std::shuffle(order.begin(), order.end(), random);
+  }
+  return order;
+}
+
 }  // namespace
 
 bool CloudStyle::IsValid(std::string* why) const {
@@ -112,87 +103,234 @@ bool CloudStyle::IsValid(std::string* why) const {
   return true;
 }
 
-struct CloudView::Impl {
-  void ApplyStyle();
-
-  VtkViewport* viewport = nullptr;
+// One pass: a share of the points (order[begin, end)) in its own actor.
+struct Pass {
+  std::size_t begin = 0, end = 0;
   vtkNew<vtkPolyData> poly_data;
   vtkNew<vtkPolyDataMapper> mapper;
   vtkNew<vtkActor> actor;
-  // Kept beside the poly data so the style can switch points and faces on and off
-  // without rebuilding them.
   vtkSmartPointer<vtkCellArray> vertices;
   vtkSmartPointer<vtkCellArray> triangles;
-  vtkNew<vtkCellArray> no_cells;
-  CloudStyle style;
-  std::size_t point_count = 0;
-  std::size_t face_count = 0;
 };
 
-void CloudView::Impl::ApplyStyle() {
-  poly_data->SetVerts(style.show_points && vertices ? vertices.Get() : no_cells.Get());
-  poly_data->SetPolys(style.show_faces && triangles ? triangles.Get() : no_cells.Get());
-  // VTK's point size is in framebuffer pixels, the style's in device-independent ones.
-  actor->GetProperty()->SetPointSize(
-      static_cast<float>(style.point_size_px * viewport->devicePixelRatioF()));
-  viewport->update();
+struct CloudView::Impl {
+  void Rebuild();
+  void BuildPass(Pass& pass);
+  void FillColors();
+  void ApplyStyle();
+  void ApplyClip();
+  void RemoveActors();
+
+  VtkViewport* viewport = nullptr;
+  CloudViewOptions options;
+  core::PointCloud cloud;
+  std::vector<std::uint16_t> frame_of_point;
+  std::vector<std::size_t> order;
+  std::vector<std::unique_ptr<Pass>> passes;
+  vtkNew<vtkCellArray> no_cells;
+  CloudStyle style;
+  ClipBox clip;
+};
+
+void CloudView::Impl::RemoveActors() {
+  for (const auto& pass : passes) viewport->renderer()->RemoveActor(pass->actor);
+  passes.clear();
 }
 
-CloudView::CloudView(VtkViewport* viewport) : impl_(std::make_unique<Impl>()) {
-  impl_->viewport = viewport;
-  impl_->mapper->SetInputData(impl_->poly_data);
-  // The colors are measured RGB: use them as they are, not through a lookup table.
-  impl_->mapper->SetColorModeToDirectScalars();
-  impl_->mapper->SetScalarModeToUsePointData();
-  impl_->actor->SetMapper(impl_->mapper);
-  impl_->actor->GetProperty()->SetColor(0.85, 0.85, 0.85);  // for clouds without colors
-  viewport->renderer()->AddActor(impl_->actor);
-  impl_->ApplyStyle();
+void CloudView::Impl::Rebuild() {
+  RemoveActors();
+  order = DrawingOrder(cloud);
+  const std::size_t per_pass = cloud.has_faces() ? std::max<std::size_t>(cloud.size(), 1)
+                                                 : options.points_per_pass;
+  for (std::size_t begin = 0; begin < cloud.size(); begin += per_pass) {
+    auto pass = std::make_unique<Pass>();
+    pass->begin = begin;
+    pass->end = std::min(cloud.size(), begin + per_pass);
+    BuildPass(*pass);
+    viewport->renderer()->AddActor(pass->actor);
+    passes.push_back(std::move(pass));
+  }
+  FillColors();
+  ApplyClip();
+  ApplyStyle();
 }
 
-CloudView::~CloudView() { impl_->viewport->renderer()->RemoveActor(impl_->actor); }
-
-void CloudView::Show(const core::PointCloud& cloud) {
-  CheckCloud(cloud);
-  vtkPolyData& poly = *impl_->poly_data;
-  poly.Initialize();
+void CloudView::Impl::BuildPass(Pass& pass) {
+  const std::size_t n = pass.end - pass.begin;
+  vtkNew<vtkFloatArray> positions;
+  positions->SetName("positions_mm");
+  positions->SetNumberOfComponents(3);
+  positions->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  float* out = positions->GetPointer(0);
+  for (std::size_t i = pass.begin; i < pass.end; ++i) {
+    const Eigen::Vector3f& p = cloud.positions_mm[order[i]];
+    *out++ = p.x();
+    *out++ = p.y();
+    *out++ = p.z();
+  }
   vtkNew<vtkPoints> points;
-  points->SetData(MakeVectorArray(cloud.positions_mm, "positions_mm"));
-  poly.SetPoints(points);
-  if (cloud.has_colors()) poly.GetPointData()->SetScalars(MakeColorArray(cloud.colors));
-  if (cloud.has_normals()) poly.GetPointData()->SetNormals(MakeVectorArray(cloud.normals, "normals"));
-  impl_->vertices = MakeVertexCells(cloud.size());
-  impl_->triangles = cloud.has_faces() ? MakeTriangleCells(cloud.faces) : nullptr;
-  impl_->point_count = cloud.size();
-  impl_->face_count = cloud.faces.size();
-
-  impl_->mapper->SetScalarVisibility(cloud.has_colors());
+  points->SetData(positions);
+  pass.poly_data->SetPoints(points);
+  pass.vertices = MakeVertexCells(n);
+  pass.triangles = cloud.has_faces() ? MakeTriangleCells(cloud.faces) : nullptr;
+  pass.mapper->SetInputData(pass.poly_data);
+  // The colors are measured RGB: use them as they are, not through a lookup table.
+  pass.mapper->SetColorModeToDirectScalars();
+  pass.mapper->SetScalarModeToUsePointData();
+  pass.actor->SetMapper(pass.mapper);
   // Surfaces need shading to show their shape; bare points keep their measured color.
-  impl_->actor->GetProperty()->SetLighting(cloud.has_faces());
-  impl_->ApplyStyle();
-  impl_->viewport->ResetCamera();
+  pass.actor->GetProperty()->SetLighting(cloud.has_faces());
+}
+
+void CloudView::Impl::FillColors() {
+  const std::vector<core::Rgb8> colors = ShadePoints(cloud, frame_of_point, style.shading);
+  for (const auto& pass : passes) {
+    vtkNew<vtkUnsignedCharArray> array;
+    array->SetName("rgb");
+    array->SetNumberOfComponents(3);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(pass->end - pass->begin));
+    unsigned char* out = array->GetPointer(0);
+    for (std::size_t i = pass->begin; i < pass->end; ++i) {
+      const core::Rgb8& rgb = colors[order[i]];
+      *out++ = rgb[0];
+      *out++ = rgb[1];
+      *out++ = rgb[2];
+    }
+    pass->poly_data->GetPointData()->SetScalars(array);
+  }
+}
+
+void CloudView::Impl::ApplyStyle() {
+  for (const auto& pass : passes) {
+    pass->poly_data->SetVerts(style.show_points ? pass->vertices.Get() : no_cells.Get());
+    pass->poly_data->SetPolys(style.show_faces && pass->triangles ? pass->triangles.Get()
+                                                                  : no_cells.Get());
+    // VTK's point size is in framebuffer pixels, the style's in device-independent ones.
+    pass->actor->GetProperty()->SetPointSize(
+        static_cast<float>(style.point_size_px * viewport->devicePixelRatioF()));
+  }
+  viewport->RedrawAll();
+}
+
+// Six planes whose normals point into the box: VTK's mapper keeps what lies in front of
+// every clipping plane.
+void CloudView::Impl::ApplyClip() {
+  for (const auto& pass : passes) {
+    pass->mapper->RemoveAllClippingPlanes();
+    if (!clip.enabled) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (const int side : {0, 1}) {
+        vtkNew<vtkPlane> plane;
+        double origin[3] = {0, 0, 0}, normal[3] = {0, 0, 0};
+        origin[axis] = side == 0 ? clip.box_mm.min()[axis] : clip.box_mm.max()[axis];
+        normal[axis] = side == 0 ? 1.0 : -1.0;
+        plane->SetOrigin(origin);
+        plane->SetNormal(normal);
+        pass->mapper->AddClippingPlane(plane);
+      }
+    }
+  }
+  viewport->RedrawAll();
+}
+
+CloudView::CloudView(VtkViewport* viewport, CloudViewOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  if (options.points_per_pass < kMinPointsPerPass) {
+    throw core::InputError("CloudViewOptions.points_per_pass must be at least 1000, got " +
+                           std::to_string(options.points_per_pass));
+  }
+  impl_->viewport = viewport;
+  impl_->options = options;
+  viewport->SetProgressiveLayer(this);
+}
+
+CloudView::~CloudView() {
+  impl_->viewport->SetProgressiveLayer(nullptr);
+  impl_->RemoveActors();
+}
+
+void CloudView::Show(const core::PointCloud& cloud) { Show(cloud, ShowOptions{}); }
+
+void CloudView::Show(const core::PointCloud& cloud, ShowOptions options) {
+  CheckCloud(cloud, options.frame_of_point);
+  impl_->cloud = cloud;
+  impl_->frame_of_point = std::move(options.frame_of_point);
+  impl_->Rebuild();
+  if (options.fit_camera) impl_->viewport->ResetCamera();
 }
 
 void CloudView::Clear() {
-  impl_->poly_data->Initialize();
-  impl_->vertices = nullptr;
-  impl_->triangles = nullptr;
-  impl_->point_count = 0;
-  impl_->face_count = 0;
-  impl_->ApplyStyle();
+  impl_->cloud = core::PointCloud{};
+  impl_->frame_of_point.clear();
+  impl_->Rebuild();
 }
 
 void CloudView::SetStyle(const CloudStyle& style) {
   std::string why;
   if (!style.IsValid(&why)) throw core::InputError("cloud style: " + why);
+  const bool recolor = style.shading != impl_->style.shading;
   impl_->style = style;
+  if (recolor) impl_->FillColors();
   impl_->ApplyStyle();
 }
 
 const CloudStyle& CloudView::style() const { return impl_->style; }
 
-std::size_t CloudView::point_count() const { return impl_->point_count; }
+bool CloudView::HasShading(Shading shading) const {
+  return CanShade(impl_->cloud, impl_->frame_of_point, shading);
+}
 
-std::size_t CloudView::face_count() const { return impl_->face_count; }
+void CloudView::SetClipBox(const ClipBox& clip) {
+  if (clip.enabled && (clip.box_mm.isEmpty() || clip.box_mm.volume() <= 0)) {
+    throw core::InputError("clipping box: its minimum must be below its maximum on every axis");
+  }
+  impl_->clip = clip;
+  impl_->ApplyClip();
+}
+
+const ClipBox& CloudView::clip_box() const { return impl_->clip; }
+
+std::optional<std::size_t> CloudView::PickPoint(QPointF position, double radius_px) const {
+  VtkViewport& viewport = *impl_->viewport;
+  const double ratio = viewport.devicePixelRatioF();
+  PickQuery query;
+  query.width_px = std::max(1, qRound(viewport.width() * ratio));
+  query.height_px = std::max(1, qRound(viewport.height() * ratio));
+  query.click_px = Eigen::Vector2d(position.x() * ratio, position.y() * ratio);
+  query.radius_px = radius_px * ratio;
+  if (impl_->clip.enabled) query.clip = impl_->clip.box_mm;
+  vtkCamera* camera = viewport.renderer()->GetActiveCamera();
+  const double aspect = static_cast<double>(query.width_px) / query.height_px;
+  vtkMatrix4x4* matrix = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) query.clip_from_world(r, c) = matrix->GetElement(r, c);
+  }
+  return PickNearestPoint(impl_->cloud.positions_mm, query);
+}
+
+const core::PointCloud& CloudView::cloud() const { return impl_->cloud; }
+
+const std::vector<std::uint16_t>& CloudView::frame_of_point() const {
+  return impl_->frame_of_point;
+}
+
+Eigen::AlignedBox3f CloudView::bounds_mm() const {
+  Eigen::AlignedBox3f box;
+  for (const Eigen::Vector3f& p : impl_->cloud.positions_mm) box.extend(p);
+  return box;
+}
+
+std::size_t CloudView::point_count() const { return impl_->cloud.size(); }
+
+std::size_t CloudView::face_count() const { return impl_->cloud.faces.size(); }
+
+int CloudView::PassCount() const { return static_cast<int>(impl_->passes.size()); }
+
+void CloudView::ShowPass(int pass) {
+  for (std::size_t i = 0; i < impl_->passes.size(); ++i) {
+    const bool visible = pass == kAllPasses || static_cast<int>(i) == pass;
+    impl_->passes[i]->actor->SetVisibility(visible ? 1 : 0);
+  }
+}
 
 }  // namespace colorscan::ui

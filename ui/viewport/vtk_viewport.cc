@@ -3,10 +3,14 @@
 // This file calls no OpenGL function itself, only VTK's GL state tracker (vtkOpenGLState),
 // and takes the GL constants from Qt's GL headers (pulled in by QOpenGLWidget). So VTK's glew
 // header is never mixed with Qt's GL headers, which breaks when Qt's come first.
+#include <QFile>
+#include <QImage>
 #include <QOpenGLContext>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QtMath>
 
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -15,6 +19,7 @@
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
 
+#include "core/common/errors.h"
 #include "ui/viewport/qt_to_vtk_events.h"
 
 namespace colorscan::ui {
@@ -43,13 +48,21 @@ struct VtkViewport::Impl {
   void OnFrame(vtkObject*, unsigned long, void*);
   void OnRenderEnd(vtkObject*, unsigned long, void*) { ++render_count; }
   // The interactor style wants a render: batch it into Qt's next paint (step 6).
-  void OnInteractorRender(vtkObject*, unsigned long, void*) { widget->update(); }
+  // (Not widget->RedrawAll(): this already runs while the Impl is being built.)
+  void OnInteractorRender(vtkObject*, unsigned long, void*) {
+    redraw_all = true;
+    widget->update();
+  }
   bool OnChar(vtkObject*, unsigned long, void*);
 
   void InitializeForContext();    // step 3
   void ReleaseContextResources();
   void Resize(int width, int height);  // step 4
   void Paint();                        // step 5
+  void RenderScene();
+  // Which pass of the progressive layer this paint draws; -1: nothing new to draw.
+  int ChoosePass();
+  void ScheduleNextPass();
   void BlitIntoWidget(vtkOpenGLState& state);
 
   VtkViewport* widget;
@@ -62,6 +75,14 @@ struct VtkViewport::Impl {
   bool painting = false;
   bool camera_reset_pending = false;
   int render_count = 0;
+
+  // Progressive drawing (see ProgressiveLayer): what is in VTK's framebuffer now.
+  ProgressiveLayer* layer = nullptr;
+  bool redraw_all = true;          // the scene changed since the picture was started
+  bool continue_requested = false; // the refinement timer asked for the next pass
+  int next_pass = 0;
+  vtkMTimeType drawn_camera_time = 0;
+  int drawn_size_px[2] = {0, 0};
 };
 
 VtkViewport::Impl::Impl(VtkViewport* owner) : widget(owner) {
@@ -123,7 +144,9 @@ void VtkViewport::Impl::OnSupportsOpenGL(vtkObject*, unsigned long, void* suppor
 }
 
 void VtkViewport::Impl::OnFrame(vtkObject*, unsigned long, void*) {
-  if (!painting) widget->update();
+  if (painting) return;
+  redraw_all = true;
+  widget->update();
 }
 
 // The style's 'e'/'q' leave VTK's own event loop (there is none here, Qt runs the loop) and
@@ -170,6 +193,7 @@ void VtkViewport::Impl::Paint() {
   if (!window->GetReadyForRendering()) return;
   painting = true;
   if (camera_reset_pending) {
+    if (layer != nullptr) layer->ShowPass(ProgressiveLayer::kAllPasses);  // fit to all of it
     renderer->ResetCamera();
     camera_reset_pending = false;
   }
@@ -177,10 +201,57 @@ void VtkViewport::Impl::Paint() {
   // Qt changed GL state behind the back of VTK's cache: re-read it, and save it for Qt.
   state.Reset();
   state.Push();
-  window->Render();
+  RenderScene();
   BlitIntoWidget(state);
   state.Pop();
   painting = false;
+}
+
+// Without a layer of several passes every paint renders everything. With one, a paint after a
+// change (camera, size, content) renders pass 0 over a cleared picture, and each paint the
+// refinement timer asks for adds one more pass on top (VTK's erase turned off, so colors and
+// depth stay): no paint renders more than one pass, so none blocks input for long.
+void VtkViewport::Impl::RenderScene() {
+  if (layer == nullptr || layer->PassCount() <= 1) {
+    if (layer != nullptr) layer->ShowPass(ProgressiveLayer::kAllPasses);
+    renderer->EraseOn();
+    window->Render();
+    redraw_all = false;
+    next_pass = layer ? layer->PassCount() : 0;
+    return;
+  }
+  const int pass = ChoosePass();
+  continue_requested = false;
+  if (pass < 0) return;  // the picture is complete and nothing changed: show it again
+  renderer->SetErase(pass == 0 ? 1 : 0);
+  layer->ShowPass(pass);
+  window->Render();
+  renderer->EraseOn();
+  redraw_all = false;
+  next_pass = pass + 1;
+  drawn_camera_time = renderer->GetActiveCamera()->GetMTime();
+  const int* size_px = window->GetSize();
+  drawn_size_px[0] = size_px[0];
+  drawn_size_px[1] = size_px[1];
+  if (next_pass < layer->PassCount()) ScheduleNextPass();
+}
+
+int VtkViewport::Impl::ChoosePass() {
+  const int* size_px = window->GetSize();
+  const bool changed = redraw_all ||
+                       renderer->GetActiveCamera()->GetMTime() != drawn_camera_time ||
+                       size_px[0] != drawn_size_px[0] || size_px[1] != drawn_size_px[1];
+  if (changed) return 0;
+  if (continue_requested && next_pass < layer->PassCount()) return next_pass;
+  return -1;
+}
+
+// Through the event loop, so that input waiting since the last paint is handled first.
+void VtkViewport::Impl::ScheduleNextPass() {
+  QTimer::singleShot(0, widget, [this] {
+    continue_requested = true;
+    widget->update();
+  });
 }
 
 void VtkViewport::Impl::BlitIntoWidget(vtkOpenGLState& state) {
@@ -234,12 +305,55 @@ vtkRenderer* VtkViewport::renderer() const { return impl_->renderer; }
 
 void VtkViewport::ResetCamera() {
   impl_->camera_reset_pending = true;
+  RedrawAll();
+}
+
+void VtkViewport::SetStandardView(StandardView view) {
+  // Direction from the focal point to the camera, and the up direction (z up: the rig's
+  // support plane is horizontal).
+  double to_camera[3] = {0, -1, 0}, up[3] = {0, 0, 1};
+  switch (view) {
+    case StandardView::kFront: to_camera[1] = -1; break;
+    case StandardView::kBack: to_camera[1] = 1; break;
+    case StandardView::kLeft: to_camera[0] = -1; to_camera[1] = 0; break;
+    case StandardView::kRight: to_camera[0] = 1; to_camera[1] = 0; break;
+    case StandardView::kTop: to_camera[1] = 0; to_camera[2] = 1; up[1] = 1; up[2] = 0; break;
+    case StandardView::kBottom: to_camera[1] = 0; to_camera[2] = -1; up[1] = -1; up[2] = 0; break;
+    case StandardView::kIsometric: to_camera[0] = 1; to_camera[1] = -1; to_camera[2] = 1; break;
+  }
+  vtkCamera* camera = impl_->renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(to_camera);
+  camera->SetViewUp(up);
+  ResetCamera();
+}
+
+void VtkViewport::RedrawAll() {
+  impl_->redraw_all = true;
   update();
+}
+
+void VtkViewport::SetProgressiveLayer(ProgressiveLayer* layer) {
+  impl_->layer = layer;
+  RedrawAll();
+}
+
+bool VtkViewport::progressive_complete() const {
+  return impl_->layer == nullptr ||
+         (!impl_->redraw_all && impl_->next_pass >= impl_->layer->PassCount());
+}
+
+void VtkViewport::SaveScreenshot(const QString& path) {
+  const QImage image = grabFramebuffer();
+  if (image.isNull() || !image.save(path, "PNG")) {
+    throw core::RuntimeError("could not write the screenshot " +
+                             QFile::encodeName(path).toStdString());
+  }
 }
 
 void VtkViewport::SetBackgroundColor(const QColor& color) {
   impl_->renderer->SetBackground(color.redF(), color.greenF(), color.blueF());
-  update();
+  RedrawAll();
 }
 
 QColor VtkViewport::background_color() const {

@@ -14,10 +14,26 @@
 
 #include <QColor>
 #include <QOpenGLWidget>
+#include <QString>
 
 class vtkRenderer;
 
 namespace colorscan::ui {
+
+// Something too big to draw in one paint (a cloud of millions of points under software
+// OpenGL takes about a second): it is split into passes, each a random share of the whole, so
+// pass 0 alone already shows the whole shape (the level of detail while the camera moves) and
+// each further pass adds to the picture without clearing it.
+class ProgressiveLayer {
+ public:
+  virtual ~ProgressiveLayer() = default;
+  virtual int PassCount() const = 0;
+  // Makes only pass `pass` visible; kAllPasses makes every pass visible.
+  static constexpr int kAllPasses = -1;
+  virtual void ShowPass(int pass) = 0;
+};
+
+enum class StandardView { kFront, kBack, kLeft, kRight, kTop, kBottom, kIsometric };
 
 class VtkViewport : public QOpenGLWidget {
   Q_OBJECT
@@ -41,6 +57,22 @@ class VtkViewport : public QOpenGLWidget {
   // Fits the camera to everything visible, at the next paint (when the widget's size, and so
   // the aspect ratio, is known).
   void ResetCamera();
+  // Looks at the scene from one of the standard directions (world axes, z up), fitted.
+  void SetStandardView(StandardView view);
+
+  // The scene changed (content, style): everything is drawn again from pass 0 at the next
+  // paint. (A plain update() only repaints what is there or continues a progressive picture.)
+  void RedrawAll();
+
+  // At most one progressive layer (not owned; null for none). Everything else in the scene is
+  // drawn whole at every paint.
+  void SetProgressiveLayer(ProgressiveLayer* layer);
+  // True when every pass of the progressive layer is in the picture (or there is none).
+  bool progressive_complete() const;
+
+  // Saves what the viewport shows (in device pixels) as a PNG. Throws core::RuntimeError
+  // naming the file when it cannot be written.
+  void SaveScreenshot(const QString& path);
 
   void SetBackgroundColor(const QColor& color);
   QColor background_color() const;

@@ -1,0 +1,127 @@
+// colorscan-bench-viewport: how long the 3D viewport blocks the GUI with 5 million colored
+// points (issue 7: under 100 ms a redraw while the camera moves, even with software OpenGL).
+// Needs an X server with OpenGL: run it under xvfb-run (docs/BENCHMARKS.md has the command).
+//
+//  BM_ViewportFullRender: one paint of the whole cloud in one pass (no level of detail).
+//  BM_ViewportLodRedraw:  one paint after a camera move: the level of detail (pass 0).
+//  BM_ViewportRefine:     from a camera move to the whole cloud drawn, pass by pass; the
+//                         counter max_block_ms is the longest the event loop was held.
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include <QApplication>
+#include <QElapsedTimer>
+
+#include <benchmark/benchmark.h>
+
+#include "ui/viewport/cloud_view.h"
+#include "ui/viewport/vtk_viewport.h"
+
+namespace {
+
+using colorscan::ui::CloudView;
+using colorscan::ui::CloudViewOptions;
+using colorscan::ui::StandardView;
+using colorscan::ui::VtkViewport;
+
+constexpr std::size_t kPoints = 5'000'000;
+
+// A torus about 120 mm across (an object's size on the rig), colored by its two angles.
+colorscan::core::PointCloud Torus(std::size_t n) {
+  colorscan::core::PointCloud cloud;
+  cloud.positions_mm.reserve(n);
+  cloud.colors.reserve(n);
+  const std::size_t side = static_cast<std::size_t>(std::sqrt(static_cast<double>(n)));
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u = 2 * M_PI * static_cast<double>(i % side) / side;
+    const double v = 2 * M_PI * static_cast<double>(i / side) / side;
+    const double r = 40 + 20 * std::cos(v);
+    cloud.positions_mm.emplace_back(static_cast<float>(r * std::cos(u)), static_cast<float>(r * std::sin(u)),
+                                    static_cast<float>(20 * std::sin(v)));
+    cloud.colors.push_back({static_cast<std::uint8_t>(127 + 127 * std::cos(u)),
+                            static_cast<std::uint8_t>(127 + 127 * std::sin(v)), 160});
+  }
+  return cloud;
+}
+
+const colorscan::core::PointCloud& SharedTorus() {
+  static const colorscan::core::PointCloud cloud = Torus(kPoints);
+  return cloud;
+}
+
+struct Scene {
+  explicit Scene(std::size_t points_per_pass) : view(&viewport, CloudViewOptions{.points_per_pass = points_per_pass}) {
+    viewport.resize(1024, 768);
+    viewport.show();
+    view.Show(SharedTorus());
+    viewport.grabFramebuffer();  // uploads the cloud to the GPU once
+    while (!viewport.progressive_complete()) QApplication::processEvents();
+  }
+  // A camera move (between two standard views), as a drag makes.
+  void MoveCamera() {
+    front = !front;
+    viewport.SetStandardView(front ? StandardView::kFront : StandardView::kIsometric);
+  }
+  VtkViewport viewport;
+  CloudView view;
+  bool front = true;
+};
+
+// grabFramebuffer() paints and reads the picture back, so the time includes the GPU's work.
+void TimePaints(benchmark::State& state, Scene& scene) {
+  for (auto _ : state) {
+    scene.MoveCamera();
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(scene.viewport.grabFramebuffer());
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["points"] = static_cast<double>(kPoints);
+  state.counters["passes"] = scene.view.PassCount();
+}
+
+void BM_ViewportFullRender(benchmark::State& state) {
+  Scene scene(kPoints);
+  TimePaints(state, scene);
+}
+
+void BM_ViewportLodRedraw(benchmark::State& state) {
+  Scene scene(CloudViewOptions{}.points_per_pass);
+  TimePaints(state, scene);
+}
+
+void BM_ViewportRefine(benchmark::State& state) {
+  Scene scene(CloudViewOptions{}.points_per_pass);
+  double max_block_ms = 0;
+  for (auto _ : state) {
+    scene.MoveCamera();
+    const auto start = std::chrono::steady_clock::now();
+    scene.viewport.grabFramebuffer();
+    while (!scene.viewport.progressive_complete()) {
+      QElapsedTimer block;
+      block.start();
+      QApplication::processEvents();
+      max_block_ms = std::max(max_block_ms, block.nsecsElapsed() / 1e6);
+    }
+    scene.viewport.grabFramebuffer();  // wait for the last pass to be on screen
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["max_block_ms"] = max_block_ms;
+  state.counters["passes"] = scene.view.PassCount();
+}
+
+BENCHMARK(BM_ViewportFullRender)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_ViewportLodRedraw)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_ViewportRefine)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  VtkViewport::SetDefaultSurfaceFormat();  // before QApplication
+  QApplication app(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
