@@ -4,8 +4,10 @@
 //
 //  BM_ViewportFullRender: one paint of the whole cloud in one pass (no level of detail).
 //  BM_ViewportLodRedraw:  one paint after a camera move: the level of detail (pass 0).
-//  BM_ViewportRefine:     from a camera move to the whole cloud drawn, pass by pass; the
-//                         counter max_block_ms is the longest the event loop was held.
+//  BM_ViewportRefine:     from a camera move to the whole cloud drawn, pass by pass. The
+//                         counter max_pass_ms is the longest the event loop was held by one
+//                         pass (one turn of the loop may run several passes when no input
+//                         is waiting; its time is shared among them).
 
 #include <chrono>
 #include <cmath>
@@ -93,21 +95,23 @@ void BM_ViewportLodRedraw(benchmark::State& state) {
 
 void BM_ViewportRefine(benchmark::State& state) {
   Scene scene(CloudViewOptions{}.points_per_pass);
-  double max_block_ms = 0;
+  double max_pass_ms = 0;
   for (auto _ : state) {
     scene.MoveCamera();
     const auto start = std::chrono::steady_clock::now();
     scene.viewport.grabFramebuffer();
     while (!scene.viewport.progressive_complete()) {
+      const int renders_before = scene.viewport.render_count();
       QElapsedTimer block;
       block.start();
       QApplication::processEvents();
-      max_block_ms = std::max(max_block_ms, block.nsecsElapsed() / 1e6);
+      const int renders = scene.viewport.render_count() - renders_before;
+      if (renders > 0) max_pass_ms = std::max(max_pass_ms, block.nsecsElapsed() / 1e6 / renders);
     }
     scene.viewport.grabFramebuffer();  // wait for the last pass to be on screen
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  state.counters["max_block_ms"] = max_block_ms;
+  state.counters["max_pass_ms"] = max_pass_ms;
   state.counters["passes"] = scene.view.PassCount();
 }
 

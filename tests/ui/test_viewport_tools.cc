@@ -87,13 +87,14 @@ TEST_F(ViewportToolsTest, ProgressiveDrawingStartsWithAShareAndEndsWithTheWholeC
   VtkViewport reference;
   reference.SetBackgroundColor(kBackground);
   reference.resize(kWidth, kHeight);
+  reference.show();  // first: the point size in device pixels needs the shown window's ratio
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&reference));
   CloudView reference_view(&reference, CloudViewOptions{.points_per_pass = 100000});
   reference_view.Show(TwoSquares(kRed, kGreen));
   reference_view.SetStyle(CloudStyle{.point_size_px = 1.0f});
-  reference.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&reference));
   QApplication::processEvents();
   const QImage whole = reference.grabFramebuffer();
+  SaveForInspection(whole);
   ASSERT_EQ(whole.size(), complete.size());
   EXPECT_LT(CountDifferentPixels(whole, complete), 0.002 * whole.width() * whole.height());
 }
