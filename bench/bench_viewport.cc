@@ -2,6 +2,8 @@
 // points (issue 7: under 100 ms a redraw while the camera moves, even with software OpenGL).
 // Needs an X server with OpenGL: run it under xvfb-run (docs/BENCHMARKS.md has the command).
 //
+//  BM_PrepareCloud:       making the cloud ready for the view (on a worker thread).
+//  BM_CloudViewShowPrepared: showing it then (on the GUI thread).
 //  BM_ViewportFullRender: one paint of the whole cloud in one pass (no level of detail).
 //  BM_ViewportLodRedraw:  one paint after a camera move: the level of detail (pass 0).
 //  BM_ViewportRefine:     from a camera move to the whole cloud drawn, pass by pass. The
@@ -115,6 +117,28 @@ void BM_ViewportRefine(benchmark::State& state) {
   state.counters["passes"] = scene.view.PassCount();
 }
 
+// Making a 5 M point cloud ready for the view (copy, random order, VTK arrays): the part the
+// main window runs on a worker thread.
+void BM_PrepareCloud(benchmark::State& state) {
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(colorscan::ui::PrepareCloud(SharedTorus(), {}, {}, colorscan::ui::Shading::kColor));
+  }
+}
+
+// Showing the prepared cloud: what is left on the GUI thread.
+void BM_CloudViewShowPrepared(benchmark::State& state) {
+  VtkViewport viewport;
+  CloudView view(&viewport);
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto prepared = colorscan::ui::PrepareCloud(SharedTorus(), {}, {}, colorscan::ui::Shading::kColor);
+    state.ResumeTiming();
+    view.Show(std::move(prepared));
+  }
+}
+
+BENCHMARK(BM_PrepareCloud)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_CloudViewShowPrepared)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_ViewportFullRender)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_ViewportLodRedraw)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 BENCHMARK(BM_ViewportRefine)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);

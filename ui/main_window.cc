@@ -52,6 +52,29 @@ struct Outcome {
   QString error;
 };
 
+// A model read and made ready for the view off the GUI thread; `model.cloud` has been moved
+// into `prepared` (model keeps the name and frame list).
+struct ReadyModel {
+  LoadedModel model;
+  std::shared_ptr<PreparedCloud> prepared;
+};
+
+// Runs on a worker thread: reading, then the view's slow preparation (order, passes, arrays).
+Outcome<ReadyModel> LoadAndPrepare(const std::string& path, const std::vector<int>& frames,
+                                   CloudViewOptions view_options, Shading shading, bool fit_camera) {
+  Outcome<ReadyModel> outcome;
+  try {
+    outcome.value.model = LoadModel(path, frames);
+    LoadedModel& model = outcome.value.model;
+    outcome.value.prepared = PrepareCloud(std::move(model.cloud),
+                                          ShowOptions{.fit_camera = fit_camera, .frame_of_point = model.frame_of_point},
+                                          view_options, shading);
+  } catch (const std::exception& error) {
+    outcome.error = QString::fromStdString(error.what());
+  }
+  return outcome;
+}
+
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : MainWindow(MainWindowOptions{}, parent) {}
@@ -178,35 +201,7 @@ bool MainWindow::OpenFile(const QString& path) {
 }
 
 void MainWindow::OpenFileInBackground(const QString& path) {
-  JobStarted(tr("Reading %1...").arg(QFileInfo(path).fileName()));
-  auto* watcher = new QFutureWatcher<Outcome<LoadedModel>>(this);
-  connect(watcher, &QFutureWatcher<Outcome<LoadedModel>>::finished, this, [this, watcher, path] {
-    const Outcome<LoadedModel> outcome = watcher->result();
-    watcher->deleteLater();
-    JobEnded();
-    bool ok = outcome.error.isEmpty();
-    if (ok) {
-      try {
-        ShowModel(outcome.value, true);
-        AddRecentFile(path);
-      } catch (const std::exception& error) {
-        ok = false;
-        ReportOpenError(path, QString::fromStdString(error.what()));
-      }
-    } else {
-      ReportOpenError(path, outcome.error);
-    }
-    emit loadFinished(ok);
-  });
-  watcher->setFuture(QtConcurrent::run([file = Local(path)] {
-    Outcome<LoadedModel> outcome;
-    try {
-      outcome.value = LoadModel(file);
-    } catch (const std::exception& error) {
-      outcome.error = QString::fromStdString(error.what());
-    }
-    return outcome;
-  }));
+  LoadInBackground(path, {}, tr("Reading %1...").arg(QFileInfo(path).fileName()), /*remember=*/true);
 }
 
 void MainWindow::ShowProjectFrames(const QString& project_dir, const QVector<int>& frames) {
@@ -216,41 +211,48 @@ void MainWindow::ShowProjectFrames(const QString& project_dir, const QVector<int
     cloud_status_->setText(tr("No frame shown"));
     return;
   }
-  JobStarted(tr("Reading %1 frames...").arg(frames.size()));
-  auto* watcher = new QFutureWatcher<Outcome<LoadedModel>>(this);
-  connect(watcher, &QFutureWatcher<Outcome<LoadedModel>>::finished, this, [this, watcher, project_dir] {
-    const Outcome<LoadedModel> outcome = watcher->result();
+  LoadInBackground(project_dir, std::vector<int>(frames.begin(), frames.end()),
+                   tr("Reading %1 frames...").arg(frames.size()), /*remember=*/false);
+}
+
+void MainWindow::LoadInBackground(const QString& path, const std::vector<int>& frames,
+                                  const QString& message, bool remember) {
+  JobStarted(message);
+  auto* watcher = new QFutureWatcher<Outcome<ReadyModel>>(this);
+  connect(watcher, &QFutureWatcher<Outcome<ReadyModel>>::finished, this, [this, watcher, path, remember] {
+    const Outcome<ReadyModel> outcome = watcher->result();
     watcher->deleteLater();
     JobEnded();
-    if (outcome.error.isEmpty()) {
-      ShowModel(outcome.value, /*fit_camera=*/true);
+    const bool ok = outcome.error.isEmpty();
+    if (ok) {
+      cloud_view_->Show(outcome.value.prepared);
+      ShowModelStatus(outcome.value.model);
+      if (remember) AddRecentFile(path);
     } else {
-      ReportOpenError(project_dir, outcome.error);
+      ReportOpenError(path, outcome.error);
     }
-    emit loadFinished(outcome.error.isEmpty());
+    emit loadFinished(ok);
   });
-  std::vector<int> wanted(frames.begin(), frames.end());
-  watcher->setFuture(QtConcurrent::run([dir = Local(project_dir), wanted] {
-    Outcome<LoadedModel> outcome;
-    try {
-      outcome.value = LoadModel(dir, wanted);
-    } catch (const std::exception& error) {
-      outcome.error = QString::fromStdString(error.what());
-    }
-    return outcome;
-  }));
+  watcher->setFuture(QtConcurrent::run(LoadAndPrepare, Local(path), frames, cloud_view_->options(),
+                                       cloud_view_->style().shading, /*fit_camera=*/true));
 }
 
 void MainWindow::ShowModel(const LoadedModel& model, bool fit_camera) {
   cloud_view_->Show(model.cloud, ShowOptions{.fit_camera = fit_camera,
                                              .frame_of_point = model.frame_of_point});
+  ShowModelStatus(model);
+}
+
+// The title, the status bar and the panels after a new model is shown (cloud_view_ has it).
+void MainWindow::ShowModelStatus(const LoadedModel& model) {
   measure_tool_->Clear();
   view_panel_->CloudChanged();
   const QLocale locale;
   const QString name = QString::fromStdString(model.name);
-  QString text = tr("%1 points").arg(locale.toString(static_cast<qulonglong>(model.cloud.size())));
-  if (model.cloud.has_faces()) {
-    text += tr(", %1 triangles").arg(locale.toString(static_cast<qulonglong>(model.cloud.faces.size())));
+  const core::PointCloud& cloud = cloud_view_->cloud();
+  QString text = tr("%1 points").arg(locale.toString(static_cast<qulonglong>(cloud.size())));
+  if (cloud.has_faces()) {
+    text += tr(", %1 triangles").arg(locale.toString(static_cast<qulonglong>(cloud.faces.size())));
   }
   if (!model.frame_files.empty()) text += tr(", %1 frames").arg(model.frame_files.size());
   cloud_status_->setText(text + QStringLiteral(" \u2014 ") + name);

@@ -6,6 +6,7 @@
 // RigController's thread (devices, scans) and by background jobs (reading, writing files).
 
 #include <memory>
+#include <vector>
 
 #include <QMainWindow>
 #include <QString>
@@ -99,6 +100,9 @@ class MainWindow : public QMainWindow {
   void ChooseAndExport();
   void ChooseAndSaveScreenshot();
   void ShowProjectFrames(const QString& project_dir, const QVector<int>& frames);
+  void LoadInBackground(const QString& path, const std::vector<int>& frames, const QString& message,
+                        bool remember);
+  void ShowModelStatus(const LoadedModel& model);
   void ReportOpenError(const QString& path, const QString& message);
   void ShowError(const QString& what, const QString& message);
   void AddRecentFile(const QString& path);

@@ -113,49 +113,20 @@ struct Pass {
   vtkSmartPointer<vtkCellArray> triangles;
 };
 
-struct CloudView::Impl {
-  void Rebuild();
-  void BuildPass(Pass& pass);
-  void FillColors();
-  void ApplyStyle();
-  void ApplyClip();
-  void RemoveActors();
-
-  VtkViewport* viewport = nullptr;
-  CloudViewOptions options;
+// A cloud in the drawing order, cut into passes, with VTK's arrays built: everything that
+// takes time with millions of points, and needs no GL context, so it can be made on any thread.
+struct PreparedCloud {
   core::PointCloud cloud;
   std::vector<std::uint16_t> frame_of_point;
   std::vector<std::size_t> order;
   std::vector<std::unique_ptr<Pass>> passes;
-  vtkNew<vtkCellArray> no_cells;
-  CloudStyle style;
-  ClipBox clip;
+  Shading shading = Shading::kColor;  // of the colors in the passes
+  bool fit_camera = true;
 };
 
-void CloudView::Impl::RemoveActors() {
-  for (const auto& pass : passes) viewport->renderer()->RemoveActor(pass->actor);
-  passes.clear();
-}
+namespace {
 
-void CloudView::Impl::Rebuild() {
-  RemoveActors();
-  order = DrawingOrder(cloud);
-  const std::size_t per_pass = cloud.has_faces() ? std::max<std::size_t>(cloud.size(), 1)
-                                                 : options.points_per_pass;
-  for (std::size_t begin = 0; begin < cloud.size(); begin += per_pass) {
-    auto pass = std::make_unique<Pass>();
-    pass->begin = begin;
-    pass->end = std::min(cloud.size(), begin + per_pass);
-    BuildPass(*pass);
-    viewport->renderer()->AddActor(pass->actor);
-    passes.push_back(std::move(pass));
-  }
-  FillColors();
-  ApplyClip();
-  ApplyStyle();
-}
-
-void CloudView::Impl::BuildPass(Pass& pass) {
+void BuildPass(const PreparedCloud& prepared, Pass& pass) {
   const std::size_t n = pass.end - pass.begin;
   vtkNew<vtkFloatArray> positions;
   positions->SetName("positions_mm");
@@ -163,7 +134,7 @@ void CloudView::Impl::BuildPass(Pass& pass) {
   positions->SetNumberOfTuples(static_cast<vtkIdType>(n));
   float* out = positions->GetPointer(0);
   for (std::size_t i = pass.begin; i < pass.end; ++i) {
-    const Eigen::Vector3f& p = cloud.positions_mm[order[i]];
+    const Eigen::Vector3f& p = prepared.cloud.positions_mm[prepared.order[i]];
     *out++ = p.x();
     *out++ = p.y();
     *out++ = p.z();
@@ -172,26 +143,27 @@ void CloudView::Impl::BuildPass(Pass& pass) {
   points->SetData(positions);
   pass.poly_data->SetPoints(points);
   pass.vertices = MakeVertexCells(n);
-  pass.triangles = cloud.has_faces() ? MakeTriangleCells(cloud.faces) : nullptr;
+  pass.triangles = prepared.cloud.has_faces() ? MakeTriangleCells(prepared.cloud.faces) : nullptr;
   pass.mapper->SetInputData(pass.poly_data);
   // The colors are measured RGB: use them as they are, not through a lookup table.
   pass.mapper->SetColorModeToDirectScalars();
   pass.mapper->SetScalarModeToUsePointData();
   pass.actor->SetMapper(pass.mapper);
   // Surfaces need shading to show their shape; bare points keep their measured color.
-  pass.actor->GetProperty()->SetLighting(cloud.has_faces());
+  pass.actor->GetProperty()->SetLighting(prepared.cloud.has_faces());
 }
 
-void CloudView::Impl::FillColors() {
-  const std::vector<core::Rgb8> colors = ShadePoints(cloud, frame_of_point, style.shading);
-  for (const auto& pass : passes) {
+void FillColors(PreparedCloud& prepared, Shading shading) {
+  prepared.shading = shading;
+  const std::vector<core::Rgb8> colors = ShadePoints(prepared.cloud, prepared.frame_of_point, shading);
+  for (const auto& pass : prepared.passes) {
     vtkNew<vtkUnsignedCharArray> array;
     array->SetName("rgb");
     array->SetNumberOfComponents(3);
     array->SetNumberOfTuples(static_cast<vtkIdType>(pass->end - pass->begin));
     unsigned char* out = array->GetPointer(0);
     for (std::size_t i = pass->begin; i < pass->end; ++i) {
-      const core::Rgb8& rgb = colors[order[i]];
+      const core::Rgb8& rgb = colors[prepared.order[i]];
       *out++ = rgb[0];
       *out++ = rgb[1];
       *out++ = rgb[2];
@@ -200,8 +172,49 @@ void CloudView::Impl::FillColors() {
   }
 }
 
+}  // namespace
+
+std::shared_ptr<PreparedCloud> PrepareCloud(core::PointCloud cloud, ShowOptions options,
+                                            CloudViewOptions view_options, Shading shading) {
+  CheckCloud(cloud, options.frame_of_point);
+  auto prepared = std::make_shared<PreparedCloud>();
+  prepared->cloud = std::move(cloud);
+  prepared->frame_of_point = std::move(options.frame_of_point);
+  prepared->fit_camera = options.fit_camera;
+  prepared->order = DrawingOrder(prepared->cloud);
+  const std::size_t n = prepared->cloud.size();
+  const std::size_t per_pass = prepared->cloud.has_faces() ? std::max<std::size_t>(n, 1)
+                                                           : std::max(view_options.points_per_pass, kMinPointsPerPass);
+  for (std::size_t begin = 0; begin < n; begin += per_pass) {
+    auto pass = std::make_unique<Pass>();
+    pass->begin = begin;
+    pass->end = std::min(n, begin + per_pass);
+    BuildPass(*prepared, *pass);
+    prepared->passes.push_back(std::move(pass));
+  }
+  FillColors(*prepared, shading);
+  return prepared;
+}
+
+struct CloudView::Impl {
+  void ApplyStyle();
+  void ApplyClip();
+  void RemoveActors();
+
+  VtkViewport* viewport = nullptr;
+  CloudViewOptions options;
+  std::shared_ptr<PreparedCloud> shown = std::make_shared<PreparedCloud>();
+  vtkNew<vtkCellArray> no_cells;
+  CloudStyle style;
+  ClipBox clip;
+};
+
+void CloudView::Impl::RemoveActors() {
+  for (const auto& pass : shown->passes) viewport->renderer()->RemoveActor(pass->actor);
+}
+
 void CloudView::Impl::ApplyStyle() {
-  for (const auto& pass : passes) {
+  for (const auto& pass : shown->passes) {
     pass->poly_data->SetVerts(style.show_points ? pass->vertices.Get() : no_cells.Get());
     pass->poly_data->SetPolys(style.show_faces && pass->triangles ? pass->triangles.Get()
                                                                   : no_cells.Get());
@@ -215,7 +228,7 @@ void CloudView::Impl::ApplyStyle() {
 // Six planes whose normals point into the box: VTK's mapper keeps what lies in front of
 // every clipping plane.
 void CloudView::Impl::ApplyClip() {
-  for (const auto& pass : passes) {
+  for (const auto& pass : shown->passes) {
     pass->mapper->RemoveAllClippingPlanes();
     if (!clip.enabled) continue;
     for (int axis = 0; axis < 3; ++axis) {
@@ -249,35 +262,40 @@ CloudView::~CloudView() {
   impl_->RemoveActors();
 }
 
+const CloudViewOptions& CloudView::options() const { return impl_->options; }
+
 void CloudView::Show(const core::PointCloud& cloud) { Show(cloud, ShowOptions{}); }
 
 void CloudView::Show(const core::PointCloud& cloud, ShowOptions options) {
-  CheckCloud(cloud, options.frame_of_point);
-  impl_->cloud = cloud;
-  impl_->frame_of_point = std::move(options.frame_of_point);
-  impl_->Rebuild();
-  if (options.fit_camera) impl_->viewport->ResetCamera();
+  Show(PrepareCloud(cloud, std::move(options), impl_->options, impl_->style.shading));
 }
 
-void CloudView::Clear() {
-  impl_->cloud = core::PointCloud{};
-  impl_->frame_of_point.clear();
-  impl_->Rebuild();
+void CloudView::Show(std::shared_ptr<PreparedCloud> prepared) {
+  if (!prepared) throw core::InputError("CloudView::Show: no prepared cloud");
+  if (prepared->shading != impl_->style.shading) FillColors(*prepared, impl_->style.shading);
+  impl_->RemoveActors();
+  impl_->shown = std::move(prepared);
+  for (const auto& pass : impl_->shown->passes) impl_->viewport->renderer()->AddActor(pass->actor);
+  impl_->ApplyClip();
+  impl_->ApplyStyle();
+  if (impl_->shown->fit_camera) impl_->viewport->ResetCamera();
 }
+
+void CloudView::Clear() { Show(core::PointCloud{}, ShowOptions{.fit_camera = false}); }
 
 void CloudView::SetStyle(const CloudStyle& style) {
   std::string why;
   if (!style.IsValid(&why)) throw core::InputError("cloud style: " + why);
   const bool recolor = style.shading != impl_->style.shading;
   impl_->style = style;
-  if (recolor) impl_->FillColors();
+  if (recolor) FillColors(*impl_->shown, style.shading);
   impl_->ApplyStyle();
 }
 
 const CloudStyle& CloudView::style() const { return impl_->style; }
 
 bool CloudView::HasShading(Shading shading) const {
-  return CanShade(impl_->cloud, impl_->frame_of_point, shading);
+  return CanShade(impl_->shown->cloud, impl_->shown->frame_of_point, shading);
 }
 
 void CloudView::SetClipBox(const ClipBox& clip) {
@@ -305,31 +323,31 @@ std::optional<std::size_t> CloudView::PickPoint(QPointF position, double radius_
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) query.clip_from_world(r, c) = matrix->GetElement(r, c);
   }
-  return PickNearestPoint(impl_->cloud.positions_mm, query);
+  return PickNearestPoint(impl_->shown->cloud.positions_mm, query);
 }
 
-const core::PointCloud& CloudView::cloud() const { return impl_->cloud; }
+const core::PointCloud& CloudView::cloud() const { return impl_->shown->cloud; }
 
 const std::vector<std::uint16_t>& CloudView::frame_of_point() const {
-  return impl_->frame_of_point;
+  return impl_->shown->frame_of_point;
 }
 
 Eigen::AlignedBox3f CloudView::bounds_mm() const {
   Eigen::AlignedBox3f box;
-  for (const Eigen::Vector3f& p : impl_->cloud.positions_mm) box.extend(p);
+  for (const Eigen::Vector3f& p : impl_->shown->cloud.positions_mm) box.extend(p);
   return box;
 }
 
-std::size_t CloudView::point_count() const { return impl_->cloud.size(); }
+std::size_t CloudView::point_count() const { return impl_->shown->cloud.size(); }
 
-std::size_t CloudView::face_count() const { return impl_->cloud.faces.size(); }
+std::size_t CloudView::face_count() const { return impl_->shown->cloud.faces.size(); }
 
-int CloudView::PassCount() const { return static_cast<int>(impl_->passes.size()); }
+int CloudView::PassCount() const { return static_cast<int>(impl_->shown->passes.size()); }
 
 void CloudView::ShowPass(int pass) {
-  for (std::size_t i = 0; i < impl_->passes.size(); ++i) {
+  for (std::size_t i = 0; i < impl_->shown->passes.size(); ++i) {
     const bool visible = pass == kAllPasses || static_cast<int>(i) == pass;
-    impl_->passes[i]->actor->SetVisibility(visible ? 1 : 0);
+    impl_->shown->passes[i]->actor->SetVisibility(visible ? 1 : 0);
   }
 }
 

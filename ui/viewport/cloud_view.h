@@ -66,6 +66,16 @@ struct ShowOptions {
   std::vector<std::uint16_t> frame_of_point;
 };
 
+// A cloud made ready for a CloudView (drawing order, passes, VTK's arrays): the slow part of
+// showing millions of points, which needs no GL context and so is done off the GUI thread.
+struct PreparedCloud;
+
+// Thread-safe (touches no view). Throws core::InputError when an attribute's size or a face's
+// index does not match the points. `shading`: the colors to prepare (a view with another
+// shading recolors when it shows the cloud).
+std::shared_ptr<PreparedCloud> PrepareCloud(core::PointCloud cloud, ShowOptions options,
+                                            CloudViewOptions view_options, Shading shading);
+
 class CloudView : public ProgressiveLayer {
  public:
   // Adds its (still empty) cloud to `viewport`'s scene. `viewport` must outlive the view.
@@ -80,7 +90,10 @@ class CloudView : public ProgressiveLayer {
   // points (nothing is changed then).
   void Show(const core::PointCloud& cloud);
   void Show(const core::PointCloud& cloud, ShowOptions options);
+  // Shows a cloud PrepareCloud made (quick: the actors are swapped in).
+  void Show(std::shared_ptr<PreparedCloud> prepared);
   void Clear();
+  const CloudViewOptions& options() const;
 
   // Throws core::InputError when !style.IsValid(). A shading the cloud cannot show (normals
   // without normals) falls back to kColor; HasShading tells beforehand.
