@@ -42,6 +42,8 @@ colorscan_library(colorscan_ui
   rig/live_picture.h
   rig/rig_controller.cc
   rig/rig_controller.h
+  viewport/lasso_tool.cc
+  viewport/lasso_tool.h
   viewport/measure_tool.cc
   viewport/measure_tool.h
   viewport/point_picking.cc

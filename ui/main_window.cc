@@ -24,6 +24,7 @@
 #include "ui/panels/scan_panel.h"
 #include "ui/panels/view_panel.h"
 #include "ui/rig/rig_controller.h"
+#include "ui/viewport/lasso_tool.h"
 #include "ui/viewport/measure_tool.h"
 #include "ui/viewport/scene_overlay.h"
 #include "ui/viewport/vtk_viewport.h"
@@ -102,6 +103,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   rig_thread_->start();
 
   measure_tool_ = new MeasureTool(viewport_, cloud_view_.get(), overlay_.get(), this);
+  lasso_tool_ = new LassoTool(viewport_, this);
+  connect(lasso_tool_, &LassoTool::lassoClosed, this, &MainWindow::DeleteInsideOutline);
   CreateDocks();
   CreateMenus();
   ConnectController();
@@ -121,6 +124,7 @@ MainWindow::~MainWindow() {
   rig_thread_->wait();
   delete controller_;
   measure_tool_->SetEnabled(false);
+  lasso_tool_->SetEnabled(false);
   overlay_.reset();
   cloud_view_.reset();
 }
@@ -303,6 +307,22 @@ void MainWindow::CropToClipBox() {
   measure_tool_->Clear();
   statusBar()->showMessage(tr("Cropped to %1 points").arg(QLocale().toString(static_cast<qulonglong>(kept.cloud.size()))));
   cloud_status_->setText(tr("%1 points (cropped)").arg(QLocale().toString(static_cast<qulonglong>(kept.cloud.size()))));
+}
+
+void MainWindow::DeleteInsideOutline(const std::vector<QPointF>& outline) {
+  std::vector<bool> keep = cloud_view_->PointsInside(outline);
+  std::size_t deleted = 0;
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    keep[i] = !keep[i];
+    if (!keep[i]) ++deleted;
+  }
+  if (deleted == 0) return;
+  const EditedCloud kept = KeepPoints(cloud_view_->cloud(), cloud_view_->frame_of_point(), keep);
+  cloud_view_->Show(kept.cloud, ShowOptions{.fit_camera = false, .frame_of_point = kept.frame_of_point});
+  measure_tool_->Clear();
+  const QLocale locale;
+  statusBar()->showMessage(tr("Deleted %1 points").arg(locale.toString(static_cast<qulonglong>(deleted))));
+  cloud_status_->setText(tr("%1 points (edited)").arg(locale.toString(static_cast<qulonglong>(kept.cloud.size()))));
 }
 
 void MainWindow::SaveScreenshot(const QString& path) {

@@ -11,6 +11,7 @@
 #include <QMainWindow>
 #include <QString>
 #include <QStringList>
+#include <QPointF>
 #include <QVector>
 
 #include "core/geometry/point_cloud.h"
@@ -23,6 +24,7 @@ class QThread;
 namespace colorscan::ui {
 
 class CameraViewPanel;
+class LassoTool;
 class MeasureTool;
 class RigController;
 class RigPanel;
@@ -65,6 +67,8 @@ class MainWindow : public QMainWindow {
   void ExportInBackground(const QString& path);
   // Keeps only the points inside the clipping box.
   void CropToClipBox();
+  // Deletes the points the outline (viewport widget coordinates) encloses on screen.
+  void DeleteInsideOutline(const std::vector<QPointF>& outline);
   void SaveScreenshot(const QString& path);
 
   VtkViewport* viewport() const { return viewport_; }
@@ -76,6 +80,7 @@ class MainWindow : public QMainWindow {
   CameraViewPanel* camera_view() const { return camera_view_; }
   ViewPanel* view_panel() const { return view_panel_; }
   MeasureTool* measure_tool() const { return measure_tool_; }
+  LassoTool* lasso_tool() const { return lasso_tool_; }
   QStringList recent_files() const;
 
   // The permanent status text, e.g. "12,345 points — bunny.ply".
@@ -123,6 +128,7 @@ class MainWindow : public QMainWindow {
   CameraViewPanel* camera_view_ = nullptr;
   ViewPanel* view_panel_ = nullptr;
   MeasureTool* measure_tool_ = nullptr;
+  LassoTool* lasso_tool_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   int background_jobs_ = 0;
   int live_frame_shown_ = -1;

@@ -1,6 +1,7 @@
 // The main window's menus, toolbar, shortcuts, recent files and settings.
 
 #include <QAction>
+#include <QActionGroup>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -12,6 +13,7 @@
 
 #include "ui/main_window.h"
 #include "ui/panels/scan_panel.h"
+#include "ui/viewport/lasso_tool.h"
 #include "ui/viewport/measure_tool.h"
 #include "ui/viewport/vtk_viewport.h"
 
@@ -67,8 +69,20 @@ void MainWindow::CreateMenus() {
   measure->setCheckable(true);
   measure->setShortcut(QKeySequence(tr("M")));
   connect(measure, &QAction::toggled, measure_tool_, &MeasureTool::SetEnabled);
+  QAction* lasso = view->addAction(tr("&Lasso delete"));
+  lasso->setObjectName(QStringLiteral("lasso_action"));
+  lasso->setCheckable(true);
+  lasso->setShortcut(QKeySequence(tr("L")));
+  lasso->setToolTip(tr("Drag an outline around points to delete them"));
+  connect(lasso, &QAction::toggled, lasso_tool_, &LassoTool::SetEnabled);
+  // One tool at a time (both take the left click), or none.
+  auto* tools = new QActionGroup(this);
+  tools->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
+  tools->addAction(measure);
+  tools->addAction(lasso);
   toolbar->addSeparator();
   toolbar->addAction(measure);
+  toolbar->addAction(lasso);
   toolbar->addAction(screenshot);
 
   QMenu* panels = menuBar()->addMenu(tr("&Panels"));

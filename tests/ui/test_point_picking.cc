@@ -47,6 +47,15 @@ TEST(PointPicking, IgnoresPointsOutsideTheClipBoxAndBeyondTheFarPlane) {
   EXPECT_EQ(PickNearestPoint(far_only, QueryAt(100, 50)), std::nullopt);
 }
 
+TEST(PointPicking, PolygonSelectsWhatProjectsInsideIt) {
+  // A square outline over the view's left half: x from 10 to 90 px, y from 10 to 90 px.
+  const std::vector<Eigen::Vector3f> points = {{-0.5f, 0, 0}, {0.5f, 0, 0}, {-0.5f, 0.95f, 0}};
+  const std::vector<Eigen::Vector2d> outline = {{10, 10}, {90, 10}, {90, 90}, {10, 90}};
+  // (-0.5, 0) is at (50, 50); (0.5, 0) at (150, 50); (-0.5, 0.95) at (50, 2.5), above.
+  EXPECT_EQ(PointsInsidePolygon(points, QueryAt(0, 0), outline), (std::vector<bool>{true, false, false}));
+  EXPECT_EQ(PointsInsidePolygon(points, QueryAt(0, 0), {{10, 10}, {90, 90}}), (std::vector<bool>(3, false)));
+}
+
 TEST(Shading, NormalAndFrameColorsAreTheirDefinitions) {
   core::PointCloud cloud;
   cloud.positions_mm = {{0, 0, 0}, {1, 0, 0}};

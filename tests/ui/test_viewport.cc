@@ -6,6 +6,7 @@
 // read back the viewport's pixels and check where red, green and the background are, so
 // they fail when nothing (or something wrong) is drawn.
 
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QFile>
@@ -280,6 +281,31 @@ TEST_F(MainWindowTest, CropAndExportWriteOnlyWhatIsInsideTheBox) {
   const core::PointCloud back = core::ReadPly(out.toStdString());
   ASSERT_EQ(back.size(), std::size_t(kPointsPerSide * kPointsPerSide));
   for (const core::Rgb8& color : back.colors) ASSERT_EQ(color, kRed);
+}
+
+TEST_F(MainWindowTest, LassoDeletesThePointsItEnclosesAndLeavesTheCamera) {
+  ASSERT_TRUE(window_.OpenFile(WriteCloud("squares.ply", TwoSquares(kRed, kGreen))));
+  const QImage before = Grab();
+  const qreal ratio = window_.viewport()->devicePixelRatioF();
+  const QRect green = Count(before, Pixel::kGreen, before.rect()).bounds;
+  const QPointF tl(green.left() / ratio - 5, green.top() / ratio - 5);
+  const QPointF br((green.right() + 1) / ratio + 5, (green.bottom() + 1) / ratio + 5);
+  window_.findChild<QAction*>("lasso_action")->setChecked(true);
+  // Around the green square: press, four corners, release.
+  const QPointF corners[] = {tl, QPointF(br.x(), tl.y()), br, QPointF(tl.x(), br.y())};
+  Send(QMouseEvent(QEvent::MouseButtonPress, tl, window_.viewport()->mapToGlobal(tl), Qt::LeftButton,
+                   Qt::LeftButton, Qt::NoModifier));
+  for (const QPointF& at : corners) {
+    Send(QMouseEvent(QEvent::MouseMove, at, window_.viewport()->mapToGlobal(at), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier));
+  }
+  Send(QMouseEvent(QEvent::MouseButtonRelease, tl, window_.viewport()->mapToGlobal(tl), Qt::LeftButton,
+                   Qt::NoButton, Qt::NoModifier));
+  EXPECT_EQ(window_.cloud_view().point_count(), std::size_t(kPointsPerSide * kPointsPerSide));
+  const QImage after = Grab();
+  EXPECT_EQ(Count(after, Pixel::kGreen, after.rect()).count, 0);
+  // The drag drew the outline instead of turning the camera: the red square has not moved.
+  EXPECT_EQ(Count(after, Pixel::kRed, after.rect()).bounds, Count(before, Pixel::kRed, before.rect()).bounds);
 }
 
 TEST_F(MainWindowTest, OpeningInTheBackgroundLeavesTheWindowResponsive) {

@@ -2,6 +2,8 @@
 // drawing (the level of detail), picking and measuring, the clipping box, shading per frame,
 // standard views and screenshots. Run under Xvfb.
 
+#include <algorithm>
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QImage>
@@ -175,6 +177,31 @@ TEST_F(ViewportToolsTest, ScreenshotIsThePictureAsShown) {
   EXPECT_EQ(saved.size(), shown.size());
   EXPECT_EQ(CountDifferentPixels(saved.convertToFormat(shown.format()), shown), 0);
   EXPECT_THROW(viewport_.SaveScreenshot(dir.filePath("no/such/folder/shot.png")), core::RuntimeError);
+}
+
+TEST_F(ViewportToolsTest, ALassoAroundTheGreenSquareSelectsExactlyItsPoints) {
+  cloud_view_.Show(TwoSquares(kRed, kGreen));
+  const QImage image = GrabComplete();
+  const double ratio = viewport_.devicePixelRatioF();
+  // An outline a few pixels outside the green square's pixels (device-independent px).
+  const QRect green = Count(image, Pixel::kGreen, image.rect()).bounds;
+  const double l = green.left() / ratio - 4, r = (green.right() + 1) / ratio + 4;
+  const double t = green.top() / ratio - 4, b = (green.bottom() + 1) / ratio + 4;
+  const std::vector<bool> inside = cloud_view_.PointsInside({{l, t}, {r, t}, {r, b}, {l, b}});
+  std::size_t green_inside = 0, red_inside = 0;
+  for (std::size_t i = 0; i < inside.size(); ++i) {
+    if (!inside[i]) continue;
+    (cloud_view_.cloud().colors[i] == kGreen ? green_inside : red_inside) += 1;
+  }
+  EXPECT_EQ(green_inside, std::size_t(kPointsPerSide * kPointsPerSide));
+  EXPECT_EQ(red_inside, 0u);
+  // A triangle over the left half of the red square takes about half of it.
+  const QRect red = Count(image, Pixel::kRed, image.rect()).bounds;
+  const double rl = red.left() / ratio - 4, rr = (red.right() + 1) / ratio + 4;
+  const double rt = red.top() / ratio - 4, rb = (red.bottom() + 1) / ratio + 4;
+  const std::vector<bool> half = cloud_view_.PointsInside({{rl, rt}, {rr, rb}, {rl, rb}});
+  const auto count = std::count(half.begin(), half.end(), true);
+  EXPECT_NEAR(static_cast<double>(count), 0.5 * kPointsPerSide * kPointsPerSide, 0.06 * kPointsPerSide * kPointsPerSide);
 }
 
 TEST_F(ViewportToolsTest, TopViewLooksDownTheZAxis) {

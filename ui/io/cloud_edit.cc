@@ -17,11 +17,18 @@ void KeepSome(const std::vector<T>& from, const std::vector<std::int32_t>& new_i
 EditedCloud CropToBox(const core::PointCloud& cloud,
                       const std::vector<std::uint16_t>& frame_of_point,
                       const Eigen::AlignedBox3f& box_mm) {
+  std::vector<bool> keep(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) keep[i] = box_mm.contains(cloud.positions_mm[i]);
+  return KeepPoints(cloud, frame_of_point, keep);
+}
+
+EditedCloud KeepPoints(const core::PointCloud& cloud, const std::vector<std::uint16_t>& frame_of_point,
+                       const std::vector<bool>& keep) {
   // new_index[i]: where point i goes, -1 when it is cut away.
   std::vector<std::int32_t> new_index(cloud.size(), -1);
   std::int32_t kept = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (box_mm.contains(cloud.positions_mm[i])) new_index[i] = kept++;
+  for (std::size_t i = 0; i < cloud.size() && i < keep.size(); ++i) {
+    if (keep[i]) new_index[i] = kept++;
   }
   EditedCloud out;
   core::PointCloud& c = out.cloud;

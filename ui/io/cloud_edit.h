@@ -22,4 +22,8 @@ EditedCloud CropToBox(const core::PointCloud& cloud,
                       const std::vector<std::uint16_t>& frame_of_point,
                       const Eigen::AlignedBox3f& box_mm);
 
+// Keeps the points whose `keep` is true (one per point).
+EditedCloud KeepPoints(const core::PointCloud& cloud, const std::vector<std::uint16_t>& frame_of_point,
+                       const std::vector<bool>& keep);
+
 }  // namespace colorscan::ui

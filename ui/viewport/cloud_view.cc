@@ -308,22 +308,40 @@ void CloudView::SetClipBox(const ClipBox& clip) {
 
 const ClipBox& CloudView::clip_box() const { return impl_->clip; }
 
-std::optional<std::size_t> CloudView::PickPoint(QPointF position, double radius_px) const {
-  VtkViewport& viewport = *impl_->viewport;
+namespace {
+
+// The view's camera as a PickQuery (device pixels).
+PickQuery QueryFor(const VtkViewport& viewport, const ClipBox& clip_box) {
   const double ratio = viewport.devicePixelRatioF();
   PickQuery query;
   query.width_px = std::max(1, qRound(viewport.width() * ratio));
   query.height_px = std::max(1, qRound(viewport.height() * ratio));
-  query.click_px = Eigen::Vector2d(position.x() * ratio, position.y() * ratio);
-  query.radius_px = radius_px * ratio;
-  if (impl_->clip.enabled) query.clip = impl_->clip.box_mm;
+  if (clip_box.enabled) query.clip = clip_box.box_mm;
   vtkCamera* camera = viewport.renderer()->GetActiveCamera();
   const double aspect = static_cast<double>(query.width_px) / query.height_px;
   vtkMatrix4x4* matrix = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) query.clip_from_world(r, c) = matrix->GetElement(r, c);
   }
+  return query;
+}
+
+}  // namespace
+
+std::optional<std::size_t> CloudView::PickPoint(QPointF position, double radius_px) const {
+  const double ratio = impl_->viewport->devicePixelRatioF();
+  PickQuery query = QueryFor(*impl_->viewport, impl_->clip);
+  query.click_px = Eigen::Vector2d(position.x() * ratio, position.y() * ratio);
+  query.radius_px = radius_px * ratio;
   return PickNearestPoint(impl_->shown->cloud.positions_mm, query);
+}
+
+std::vector<bool> CloudView::PointsInside(const std::vector<QPointF>& polygon) const {
+  const double ratio = impl_->viewport->devicePixelRatioF();
+  std::vector<Eigen::Vector2d> polygon_px;
+  for (const QPointF& p : polygon) polygon_px.emplace_back(p.x() * ratio, p.y() * ratio);
+  return PointsInsidePolygon(impl_->shown->cloud.positions_mm, QueryFor(*impl_->viewport, impl_->clip),
+                             polygon_px);
 }
 
 const core::PointCloud& CloudView::cloud() const { return impl_->shown->cloud; }

@@ -109,6 +109,10 @@ class CloudView : public ProgressiveLayer {
   // `position` (widget coordinates, device-independent, origin top left); nullopt when none.
   std::optional<std::size_t> PickPoint(QPointF position, double radius_px = 6.0) const;
 
+  // Which points of cloud() the closed polygon (widget coordinates, device-independent)
+  // encloses on screen (only points inside the clipping box count).
+  std::vector<bool> PointsInside(const std::vector<QPointF>& polygon) const;
+
   // The shown cloud, in its original order, and where it lies.
   const core::PointCloud& cloud() const;
   const std::vector<std::uint16_t>& frame_of_point() const;

@@ -53,4 +53,39 @@ std::optional<std::size_t> PickNearestPoint(const std::vector<Eigen::Vector3f>& 
   return best->index;
 }
 
+namespace {
+
+// Even-odd rule: a ray to the right of `p` crosses the polygon's edges an odd number of times.
+bool Inside(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+}  // namespace
+
+std::vector<bool> PointsInsidePolygon(const std::vector<Eigen::Vector3f>& points_mm,
+                                      const PickQuery& query,
+                                      const std::vector<Eigen::Vector2d>& polygon_px) {
+  std::vector<bool> inside(points_mm.size(), false);
+  if (polygon_px.size() < 3) return inside;
+  for (std::size_t i = 0; i < points_mm.size(); ++i) {
+    const Eigen::Vector3f& p = points_mm[i];
+    if (query.clip && !query.clip->contains(p)) continue;
+    const Eigen::Vector4d clip = query.clip_from_world * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+    if (clip.w() <= 0) continue;
+    const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
+    const Eigen::Vector2d px((ndc.x() + 1.0) * 0.5 * query.width_px, (1.0 - ndc.y()) * 0.5 * query.height_px);
+    inside[i] = Inside(polygon_px, px);
+  }
+  return inside;
+}
+
 }  // namespace colorscan::ui

@@ -27,4 +27,11 @@ struct PickQuery {
 std::optional<std::size_t> PickNearestPoint(const std::vector<Eigen::Vector3f>& points_mm,
                                             const PickQuery& query);
 
+// Which points project inside `polygon_px` (device pixels, origin top left; closed by its last
+// vertex joining its first; even-odd rule), in front of the camera and inside query.clip.
+// query.click_px and query.radius_px are not used.
+std::vector<bool> PointsInsidePolygon(const std::vector<Eigen::Vector3f>& points_mm,
+                                      const PickQuery& query,
+                                      const std::vector<Eigen::Vector2d>& polygon_px);
+
 }  // namespace colorscan::ui
