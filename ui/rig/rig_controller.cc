@@ -1,6 +1,7 @@
 #include "ui/rig/rig_controller.h"
 
 #include <exception>
+#include <filesystem>
 
 #include <QFile>
 #include <QTimer>
@@ -305,7 +306,14 @@ void RigController::Scan(const ScanRequest& request) {
     if (request.step_stride < 1) {
       throw core::InputError("step stride must be at least 1, got " + std::to_string(request.step_stride));
     }
-    app::PrepareOutputDirectory(Local(request.project_dir), /*force=*/false);
+    // Said in the window's words (app's message names the CLI's --out and --force).
+    std::error_code error;
+    const std::filesystem::path dir(Local(request.project_dir));
+    if (std::filesystem::exists(dir, error) && !std::filesystem::is_empty(dir, error)) {
+      throw core::InputError("the project folder " + dir.string() +
+                             " exists and is not empty: choose another folder (nothing was changed)");
+    }
+    app::PrepareOutputDirectory(dir.string(), /*force=*/false);
     app::ScanOptions options;
     options.frames = request.frames;
     options.project_dir = Local(request.project_dir);
