@@ -80,9 +80,6 @@ int RunScan(const ScanArguments& a) {
     throw core::InputError("--object " + a.object + ": no such file");
   if (std::filesystem::exists(a.out) && !std::filesystem::is_empty(a.out) && !a.force)
     throw core::InputError("--out " + a.out + ": the folder exists and is not empty (give --force to write into it)");
-  // From here on SIGINT/SIGTERM request a clean stop (opening a rig can take seconds).
-  TerminalProgress progress(a.quiet);
-  CancelOnSignal cancel_on_signal(progress);
   hw::Rig rig = hw::OpenRig(a.rig, {a.object, a.seed});
   if (a.calibration.empty()) {
     if (!rig.simulation)
