@@ -7,6 +7,9 @@ colorscan_library(colorscan_core
   camera/camera_model.cc
   evaluation/mesh_distance.cc
   frame/organized_frame.cc
+  fusion/cloud_fusion.cc
+  fusion/mesh_cleanup.cc
+  fusion/sparse_tsdf.cc
   image/bayer.cc
   io/atomic_file.cc
   io/json_fields.cc
@@ -14,6 +17,15 @@ colorscan_library(colorscan_core
   io/ply.cc
   laserline/laser_line.cc
   pipeline/frame_pipeline.cc
+  registration/cloud_geometry.cc
+  registration/features.cc
+  registration/frame_registration.cc
+  registration/global_alignment.cc
+  registration/icp.cc
+  registration/kabsch.cc
+  registration/point_tree.cc
+  registration/pose_graph.cc
+  registration/support_removal.cc
   render/point_render.cc
   texture/color_mapping.cc
   triangulation/triangulate.cc)

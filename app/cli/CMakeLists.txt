@@ -3,6 +3,7 @@ add_executable(colorscan-cli
   main.cc
   demo_command.cc
   info_command.cc
+  merge_command.cc
   scan_command.cc
   terminal_progress.cc)
 target_link_libraries(colorscan-cli PRIVATE colorscan_app CLI11::CLI11)

@@ -11,5 +11,6 @@ using Runner = std::function<int()>;
 void AddScanCommand(CLI::App& app, Runner& run);
 void AddInfoCommand(CLI::App& app, Runner& run);
 void AddDemoCommand(CLI::App& app, Runner& run);
+void AddMergeCommand(CLI::App& app, Runner& run);
 
 }  // namespace colorscan::app::cli

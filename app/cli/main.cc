@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app::cli::AddScanCommand(app, run);
   app::cli::AddInfoCommand(app, run);
   app::cli::AddDemoCommand(app, run);
+  app::cli::AddMergeCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/evaluation/ground_truth.h"
+#include "app/merge/merge_accuracy.h"
+#include "app/merge/merge_job.h"
 #include "app/project/project.h"
 #include "app/scan/scan_session.h"
 #include "core/io/atomic_file.h"
@@ -22,6 +24,50 @@ double SecondsSince(Clock::time_point start) { return std::chrono::duration<doub
 nlohmann::json AccuracyJson(const core::SurfaceAccuracy& a) {
   return {{"points", a.points}, {"surface_rms_mm", a.surface_rms_mm}, {"surface_p95_mm", a.surface_p95_mm},
           {"color_rmse", a.color_rmse}};
+}
+
+// The merge step: registers and fuses the scanned frames (app/merge), then measures the model
+// against the ground truth (docs CLI.md, "Demo report"). The ground truth is read only here,
+// after the merge, for the report.
+struct MergeStepOutcome {
+  core::PointCloud model;
+  nlohmann::json accuracy, merge;
+};
+
+MergeStepOutcome MergeStep(const std::string& project_dir, const std::string& out_dir, const GroundTruth& truth,
+                           const std::vector<core::PointCloud>& frames, nlohmann::json* timings, core::Progress& progress) {
+  MergeOptions options;
+  options.project_dir = project_dir;
+  options.model_path = out_dir + "/model.ply";
+  options.mesh_path = out_dir + "/model_mesh.ply";
+  options.allow_unregistered = true;  // the report says which frames did not register
+  const auto start = Clock::now();
+  const MergeResult merged = RunMerge(options, progress);
+  (*timings)["merge"] = SecondsSince(start);
+  (*timings)["merge_register"] = merged.seconds_register;
+  (*timings)["merge_fuse"] = merged.seconds_fuse;
+  (*timings)["merge_mesh"] = merged.seconds_mesh;
+  MergeStepOutcome out;
+  if (merged.cancelled) return out;
+  const auto evaluate_start = Clock::now();
+  out.model = core::ReadPly(options.model_path);
+  const PoseErrors poses = MeasurePoseErrors(merged.registration.model_from_frame, merged.registration.registered, truth);
+  const core::SurfaceAccuracy surface = core::MeasureSurfaceAccuracy(out.model, ObjectInModel(truth));
+  out.accuracy = AccuracyJson(surface);
+  out.accuracy["pose_rot_err_deg_max"] = poses.max_rotation_deg;
+  out.accuracy["pose_trans_err_mm_max"] = poses.max_translation_mm;
+  out.accuracy["coverage"] = MeasureCoverage(out.model, frames, truth);
+  int registered = 0;
+  for (const bool r : merged.registration.registered) registered += r;
+  out.merge = {{"frames_registered", registered}, {"frames", merged.frame_files.size()},
+               {"edges_kept", merged.registration.graph.edges_kept},
+               {"edges_dropped", merged.registration.graph.edges_dropped},
+               {"input_points", merged.input_points}, {"registration", "project/registration.json"},
+               {"mesh", {{"file", "model_mesh.ply"}, {"faces", merged.mesh_faces},
+                         {"holes_filled", merged.mesh_report.holes_filled}, {"holes_left", merged.mesh_report.holes_left}}}};
+  if (!merged.registration.message.empty()) out.merge["message"] = merged.registration.message;
+  (*timings)["evaluate_merge"] = SecondsSince(evaluate_start);
+  return out;
 }
 
 }  // namespace
@@ -53,33 +99,33 @@ DemoResult RunDemo(const DemoOptions& options, core::Progress& progress) {
     return result;
   }
 
-  // Without multi-frame merging yet, the model is frame 0 (in the model frame = frame 0's).
   const auto evaluate_start = Clock::now();
   const GroundTruth truth = ReadGroundTruth(scan.project_dir + "/ground_truth");
   nlohmann::json per_frame = nlohmann::json::array();
-  core::PointCloud model;
-  core::SurfaceAccuracy model_accuracy;
+  std::vector<core::PointCloud> frames;
   for (const FrameRecord& frame : scanned.manifest.frames) {
-    const core::PointCloud cloud = core::ReadPly(scan.project_dir + "/" + frame.file);
-    const core::SurfaceAccuracy accuracy = MeasureFrame(cloud, truth, frame.index);
-    nlohmann::json entry = AccuracyJson(accuracy);
+    frames.push_back(core::ReadPly(scan.project_dir + "/" + frame.file));
+    nlohmann::json entry = AccuracyJson(MeasureFrame(frames.back(), truth, frame.index));
     entry["frame"] = frame.index;
     per_frame.push_back(entry);
-    if (frame.index == 0) {
-      model = cloud;
-      model_accuracy = accuracy;
-    }
   }
   timings["evaluate"] = SecondsSince(evaluate_start);
-  core::WritePly(options.out_dir + "/model.ply", model);
+  const MergeStepOutcome merged = MergeStep(scan.project_dir, options.out_dir, truth, frames, &timings, progress);
+  if (progress.IsCancelRequested()) {
+    result.cancelled = true;
+    report["cancelled"] = true;
+    core::WriteFileAtomically(options.out_dir + "/report.json", report.dump(2) + "\n");
+    return result;
+  }
+  const core::PointCloud& model = merged.model;
   core::RenderPointsToPng(model, options.out_dir + "/model.png");
 
   result.model_points = model.size();
-  result.surface_rms_mm = model_accuracy.surface_rms_mm;
-  result.color_rmse = model_accuracy.color_rmse;
-  report["model"] = {{"file", "model.ply"}, {"points", model.size()},
-                     {"source", "frame 0 only: multi-frame merging is not built yet"}};
-  report["accuracy"] = AccuracyJson(model_accuracy);
+  result.surface_rms_mm = merged.accuracy.value("surface_rms_mm", 0.0);
+  result.color_rmse = merged.accuracy.value("color_rmse", 0.0);
+  report["model"] = {{"file", "model.ply"}, {"points", model.size()}, {"source", "all frames merged"}};
+  report["merge"] = merged.merge;
+  report["accuracy"] = merged.accuracy;
   report["accuracy_per_frame"] = per_frame;
   timings["total"] = SecondsSince(start);
   report["timings_s"] = timings;

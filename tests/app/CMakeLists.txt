@@ -9,3 +9,6 @@ colorscan_test(test_cli
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_cli colorscan-cli)
+# Scans a small project once in its fixture, merges it without its ground truth, then checks it.
+colorscan_test(test_merge_end_to_end SOURCES test_merge_end_to_end.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+target_link_libraries(test_merge_end_to_end PRIVATE nlohmann_json::nlohmann_json)

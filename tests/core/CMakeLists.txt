@@ -9,3 +9,8 @@ colorscan_test(test_core
     test_triangulate.cc
   LIBS colorscan_core
   LABELS core)
+# Registration and fusion on synthetic views of the simulator's figurine (known transforms).
+colorscan_test(test_registration
+  SOURCES test_registration.cc test_fusion.cc
+  LIBS colorscan_hardware colorscan_core
+  LABELS core)

@@ -1,0 +1,51 @@
+#pragma once
+// The merge job (docs CLI.md, "merge"): reads a project's frames, registers them
+// (core/registration), writes PROJECT/registration.json, fuses the registered frames into one
+// colored model (core/fusion) and writes it. Needs only project.json's frame list and the frame
+// files; the calibration, when present, gives each frame's camera centre (normal orientation,
+// color weights by viewing angle).
+
+#include <string>
+#include <vector>
+
+#include "core/common/progress.h"
+#include "core/fusion/cloud_fusion.h"
+#include "core/fusion/mesh_cleanup.h"
+#include "core/fusion/sparse_tsdf.h"
+#include "core/registration/frame_registration.h"
+
+namespace colorscan::app {
+
+struct MergeOptions {
+  std::string project_dir;
+  std::string model_path;            // empty: PROJECT/model.ply
+  std::string mesh_path;             // empty: no mesh
+  bool allow_unregistered = false;   // true: frames that do not register are left out (else RuntimeError)
+  core::FrameRegistrationOptions registration;
+  core::CloudFusionOptions fusion;
+  core::TsdfOptions mesh;               // used when mesh_path is given
+  core::MeshCleanupOptions mesh_cleanup;
+};
+
+struct MergeResult {
+  core::FrameRegistrationResult registration;  // poses, per-frame figures, pairs
+  std::vector<std::string> frame_files;        // as in project.json
+  std::size_t model_points = 0, input_points = 0;
+  std::string model_path, registration_path, mesh_path;
+  std::size_t mesh_faces = 0;
+  core::MeshCleanupReport mesh_report;
+  double seconds_register = 0, seconds_fuse = 0, seconds_mesh = 0;
+  bool cancelled = false;
+};
+
+// Throws core::InputError for a missing/bad project or frame file (nothing written), and
+// core::RuntimeError when a frame cannot be registered and !allow_unregistered (then
+// registration.json and the model of the registered frames have been written, and the message
+// names the frames).
+MergeResult RunMerge(const MergeOptions& options, core::Progress& progress);
+
+// registration.json (docs CLI.md): per frame its file, whether it registered, model_from_frame
+// and its RMS; plus the pairs that became edges.
+void WriteRegistrationJson(const std::string& path, const MergeResult& result);
+
+}  // namespace colorscan::app

@@ -1,0 +1,28 @@
+#pragma once
+// The colored triangle mesh of issue 5, step 6: a truncated signed distance field (Curless and
+// Levoy, SIGGRAPH 1996) over a sparse voxel hash (only voxels within the truncation band of
+// the surface exist, so 0.25-0.5 mm voxels fit in memory), integrated from oriented, colored
+// points (the fused cloud: each point writes n . (x - p) into the voxels of its footprint,
+// weighted by the distance across its normal), and its zero iso-surface extracted by Surface
+// Nets (Gibson 1998): one vertex per cell the surface crosses, at the mean of the edge
+// crossings, and one quad per crossed voxel edge.
+
+#include <string>
+
+#include "core/geometry/point_cloud.h"
+
+namespace colorscan::core {
+
+struct TsdfOptions {
+  float voxel_mm = 0.4f;          // edge of a voxel
+  float truncation_voxels = 2.5f; // the band on each side of the surface, in voxels
+  float min_weight = 0.3f;        // voxels with less integrated weight count as unseen (no surface there)
+  std::string Validate() const;   // empty when valid, else names the bad field
+};
+
+// The cloud needs normals (pointing out of the surface) and is in one frame (the model's).
+// Returns a mesh with per-vertex colors when the cloud has colors; faces counter-clockwise seen
+// from outside.
+TriangleMesh IntegrateAndExtract(const PointCloud& cloud, const TsdfOptions& options = {});
+
+}  // namespace colorscan::core

@@ -1,0 +1,216 @@
+#include "core/registration/frame_registration.h"
+
+#include <chrono>
+#include <memory>
+#include <mutex>
+
+#include "core/common/errors.h"
+#include "core/registration/cloud_geometry.h"
+
+namespace colorscan::core {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// What one frame brings to registration, prepared once.
+struct PreparedFrame {
+  PointCloud coarse;                                // features and RANSAC
+  Features features;
+  std::unique_ptr<PointTree> coarse_tree;
+  std::vector<std::unique_ptr<IcpTarget>> targets;  // ICP levels (as source and as target), coarse to fine
+  std::vector<const IcpTarget*> target_ptrs;
+};
+
+PointCloud WithNormals(const PointCloud& object, float voxel_mm, const FrameRegistrationOptions& o) {
+  PointCloud cloud = VoxelDownsample(object, voxel_mm);
+  NormalOptions normals;
+  normals.neighbours = o.normal_neighbours;
+  normals.viewpoint_mm = o.viewpoint_mm;
+  EstimateNormals(&cloud, normals);
+  return cloud;
+}
+
+void Prepare(const PointCloud& object, const FrameRegistrationOptions& o, PreparedFrame* p) {
+  p->coarse = WithNormals(object, o.feature_voxel_mm, o);
+  p->features = ComputeFeatures(p->coarse, o.features);
+  p->coarse_tree = std::make_unique<PointTree>(p->coarse.positions_mm);
+  for (const IcpLevel& level : o.icp.levels) p->targets.push_back(std::make_unique<IcpTarget>(WithNormals(object, level.voxel_mm, o)));
+  for (const auto& t : p->targets) p->target_ptrs.push_back(t.get());
+}
+
+bool Acceptable(const IcpResult& r, const FrameRegistrationOptions& o) {
+  return r.fitness >= o.min_overlap && r.rms_mm <= o.max_edge_rms_mm && r.color_rms <= o.max_edge_color_rms;
+}
+
+PoseGraphEdge EdgeOf(const PairReport& pair, const IcpResult& icp) {
+  PoseGraphEdge e;
+  e.i = pair.i, e.j = pair.j;
+  e.i_from_j = icp.target_from_source;
+  e.information = icp.information;
+  return e;
+}
+
+// ICP of the pairs not yet edges, started from where the graph puts them: loop closures the
+// descriptors missed.
+void AddPredictedEdges(const std::vector<PreparedFrame>& prepared, const FrameRegistrationOptions& o,
+                       const PoseGraphResult& graph, std::vector<PairReport>* pairs, std::vector<PoseGraphEdge>* edges,
+                       std::vector<IcpResult>* icp_of_edge, Progress& progress) {
+  std::vector<int> todo;
+  for (std::size_t k = 0; k < pairs->size(); ++k) {
+    const PairReport& p = (*pairs)[k];
+    if (!p.accepted && graph.connected[p.i] && graph.connected[p.j]) todo.push_back(int(k));
+  }
+  std::mutex lock;
+  std::size_t done = 0;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::int64_t t = 0; t < std::int64_t(todo.size()); ++t) {
+    if (progress.IsCancelRequested()) continue;
+    PairReport& p = (*pairs)[todo[t]];
+    const Eigen::Isometry3d predicted = graph.model_from_frame[p.i].inverse() * graph.model_from_frame[p.j];
+    // Only pairs the graph already brings close: quick overlap test at the coarse level first.
+    if (Overlap(prepared[p.j].coarse, *prepared[p.i].coarse_tree, predicted, 2 * o.feature_voxel_mm, 4) < o.min_overlap)
+      continue;
+    const IcpResult icp = RefineIcpPrepared(prepared[p.j].target_ptrs, prepared[p.i].target_ptrs, predicted, o.icp);
+    std::lock_guard guard(lock);
+    p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms;
+    p.target_from_source = icp.target_from_source;
+    if (Acceptable(icp, o)) {
+      p.accepted = true;
+      edges->push_back(EdgeOf(p, icp));
+      icp_of_edge->push_back(icp);
+    }
+    ++done;
+    progress.Report("loop closures (pair " + std::to_string(done) + " of " + std::to_string(todo.size()) + ")", done,
+                    todo.size());
+  }
+}
+
+}  // namespace
+
+std::string FrameRegistrationOptions::Validate() const {
+  if (const std::string bad = support.Validate(); !bad.empty()) return "support." + bad;
+  if (!(feature_voxel_mm > 0.05f && feature_voxel_mm < 50)) return "feature_voxel_mm must be in (0.05, 50) mm";
+  if (icp.levels.empty()) return "icp.levels must not be empty";
+  for (const IcpLevel& l : icp.levels)
+    if (!(l.voxel_mm > 0.01f) || !(l.max_distance_mm > 0) || l.max_iterations < 1)
+      return "icp.levels need voxel_mm > 0.01, max_distance_mm > 0 and max_iterations >= 1";
+  if (!(icp.color_weight >= 0 && icp.color_weight < 1)) return "icp.color_weight must be in [0, 1)";
+  if (!(min_overlap > 0 && min_overlap <= 1)) return "min_overlap must be in (0, 1]";
+  if (!(max_edge_rms_mm > 0)) return "max_edge_rms_mm must be positive";
+  if (normal_neighbours < 5) return "normal_neighbours must be at least 5";
+  return {};
+}
+
+std::vector<PointCloud> ObjectPoints(const std::vector<PointCloud>& frames, const FrameRegistrationOptions& o) {
+  std::vector<PointCloud> objects = frames;
+  if (o.remove_support) RemoveSupport(&objects, o.support);
+  return objects;
+}
+
+FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, const std::vector<std::string>& names,
+                                       const FrameRegistrationOptions& o, Progress& progress) {
+  if (const std::string bad = o.Validate(); !bad.empty()) throw InputError("registration options: " + bad);
+  if (frames.empty()) throw InputError("registration: no frames to register");
+  const int n = int(frames.size());
+  FrameRegistrationResult result;
+  std::vector<PointCloud> objects = frames;
+  progress.Report("support removal", 0, 1);
+  auto stage_start = Clock::now();
+  if (o.remove_support) result.support = RemoveSupport(&objects, o.support);
+  result.seconds_support = SecondsSince(stage_start);
+  stage_start = Clock::now();
+  for (const auto& obj : objects) result.object_points.push_back(obj.size());
+
+  std::vector<PreparedFrame> prepared(n);
+  for (int f = 0; f < n; ++f) {
+    if (progress.IsCancelRequested()) return result.cancelled = true, result;
+    progress.Report("features (frame " + std::to_string(f + 1) + " of " + std::to_string(n) + ")", std::size_t(f),
+                    std::size_t(n));
+    Prepare(objects[f], o, &prepared[f]);
+  }
+
+  result.seconds_features = SecondsSince(stage_start);
+  stage_start = Clock::now();
+  // Every pair: initial alignment from any rotation, then ICP; good pairs become edges.
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) result.pairs.push_back({i, j});
+  std::vector<PoseGraphEdge> edges;
+  std::vector<IcpResult> icp_of_edge;
+  std::mutex lock;
+  std::size_t done = 0;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::int64_t k = 0; k < std::int64_t(result.pairs.size()); ++k) {
+    if (progress.IsCancelRequested()) continue;
+    PairReport& p = result.pairs[k];
+    const PreparedFrame &target = prepared[p.i], &source = prepared[p.j];
+    const GlobalAlignment g =
+        AlignGlobally(source.coarse, source.features, target.coarse, target.features, *target.coarse_tree, o.global);
+    p.matches = g.matches, p.inliers = g.inliers;
+    IcpResult icp;
+    // A sample that overlaps little is no pair worth refining (most pairs of a scan around an
+    // object see different sides).
+    const bool worth = g.found && g.fitness >= 0.5 * o.min_overlap;
+    if (worth) icp = RefineIcpPrepared(source.target_ptrs, target.target_ptrs, g.target_from_source, o.icp);
+    std::lock_guard guard(lock);
+    p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms;
+    p.target_from_source = icp.target_from_source;
+    if (worth && Acceptable(icp, o)) {
+      p.accepted = true;
+      edges.push_back(EdgeOf(p, icp));
+      icp_of_edge.push_back(icp);
+    }
+    ++done;
+    progress.Report("pairs (" + std::to_string(done) + " of " + std::to_string(result.pairs.size()) + ", last RMS " +
+                        std::to_string(icp.rms_mm).substr(0, 6) + " mm)",
+                    done, result.pairs.size());
+  }
+  if (progress.IsCancelRequested()) return result.cancelled = true, result;
+
+  result.seconds_pairs = SecondsSince(stage_start);
+  stage_start = Clock::now();
+  PoseGraphOptions graph_options = o.graph;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : prepared[0].coarse.positions_mm) centre += p.cast<double>();
+  if (!prepared[0].coarse.empty()) centre /= double(prepared[0].coarse.size());
+  graph_options.centre_mm = centre;
+  graph_options.anchor = 0;
+  auto solve = [&] {
+    PruneByTriangles(&edges, graph_options);
+    for (std::size_t e = 0; e < edges.size(); ++e) edges[e].weight += icp_of_edge[e].fitness;  // ties: the larger overlap
+    std::vector<double> weights;
+    for (const auto& e : edges) weights.push_back(e.weight);
+    std::vector<bool> connected;
+    const auto initial = SpanningTreePoses(n, edges, weights, graph_options.anchor, &connected);
+    return OptimizePoseGraph(initial, &edges, graph_options);
+  };
+  progress.Report("pose graph", 0, 1);
+  result.graph = solve();
+  AddPredictedEdges(prepared, o, result.graph, &result.pairs, &edges, &icp_of_edge, progress);
+  for (auto& e : edges) e.kept = true;  // every edge gets a fresh say in the final solve
+  progress.Report("pose graph", 0, 1);
+  result.graph = solve();
+
+  result.seconds_graph = SecondsSince(stage_start);
+  result.model_from_frame = result.graph.model_from_frame;
+  result.registered = result.graph.connected;
+  result.rms_mm.assign(n, 0.0);
+  std::vector<int> edge_count(n, 0);
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    for (auto& p : result.pairs)
+      if (p.i == edges[e].i && p.j == edges[e].j) p.kept = edges[e].kept;
+    if (!edges[e].kept) continue;
+    for (const int f : {edges[e].i, edges[e].j}) result.rms_mm[f] += icp_of_edge[e].rms_mm, ++edge_count[f];
+  }
+  std::string missing;
+  for (int f = 0; f < n; ++f) {
+    if (edge_count[f] > 0) result.rms_mm[f] /= edge_count[f];
+    if (!result.registered[f]) missing += (missing.empty() ? "" : ", ") + (f < int(names.size()) ? names[f] : std::to_string(f));
+  }
+  if (!missing.empty()) result.message = "not registered (no reliable overlap with the others): " + missing;
+  result.objects = std::move(objects);
+  progress.Report("registered", 1, 1);
+  return result;
+}
+
+}  // namespace colorscan::core

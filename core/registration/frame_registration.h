@@ -1,0 +1,69 @@
+#pragma once
+// Registering all frames of a scan into one model frame (issue 5, steps 1-5): support removal,
+// per-frame features, initial alignment of every pair (any rotation), ICP refinement, and a
+// pose graph over every pair that registered. Frame 0 (or the first registrable frame) defines
+// the model frame. A frame that cannot be registered is reported by name, never placed.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/common/progress.h"
+#include "core/geometry/point_cloud.h"
+#include "core/registration/features.h"
+#include "core/registration/global_alignment.h"
+#include "core/registration/icp.h"
+#include "core/registration/pose_graph.h"
+#include "core/registration/support_removal.h"
+
+namespace colorscan::core {
+
+struct FrameRegistrationOptions {
+  SupportRemovalOptions support;
+  bool remove_support = true;
+  float feature_voxel_mm = 2.0f;       // features and RANSAC run on this downsampling
+  FeatureOptions features;
+  GlobalAlignmentOptions global;
+  IcpOptions icp;                      // levels' voxel_mm give the frame pyramid
+  double min_overlap = 0.2;            // an edge needs this share of the source paired at the fine level ...
+  double max_edge_rms_mm = 0.15;       // ... a point-to-plane RMS below this ...
+  double max_edge_color_rms = 0.12;    // ... and a luminance RMS below this (0..1), else it is no edge
+  PoseGraphOptions graph;
+  int normal_neighbours = 16;
+  std::optional<Eigen::Vector3f> viewpoint_mm;  // the camera centre in the frames' frame, to orient normals
+  std::string Validate() const;        // empty when valid, else names the bad field
+};
+
+struct PairReport {
+  int i = 0, j = 0;                    // target, source
+  int matches = 0, inliers = 0;
+  double fitness = 0, rms_mm = 0, color_rms = 0;
+  bool accepted = false, kept = false;
+  Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();  // the ICP result
+};
+
+struct FrameRegistrationResult {
+  std::vector<Eigen::Isometry3d> model_from_frame;  // identity for frames not registered
+  std::vector<bool> registered;
+  std::vector<double> rms_mm;                       // per frame: its kept edges' ICP RMS (lower is better)
+  std::vector<std::size_t> object_points;           // per frame, after support removal
+  std::vector<PointCloud> objects;                  // per frame: its points without the support (frame coordinates)
+  std::vector<PairReport> pairs;
+  SupportModel support;
+  PoseGraphResult graph;
+  double seconds_support = 0, seconds_features = 0, seconds_pairs = 0, seconds_graph = 0;
+  bool cancelled = false;
+  std::string message;                              // names frames that did not register
+};
+
+// `frames` are in one common frame (the rig's world frame), `names` one per frame for
+// messages. Throws InputError for invalid options or fewer than one frame.
+FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, const std::vector<std::string>& names,
+                                       const FrameRegistrationOptions& options, Progress& progress);
+
+// The object part of every frame (support removed as in RegisterFrames), for fusion.
+std::vector<PointCloud> ObjectPoints(const std::vector<PointCloud>& frames, const FrameRegistrationOptions& options);
+
+}  // namespace colorscan::core

@@ -1,0 +1,80 @@
+#pragma once
+// Fine registration (issue 5, step 4; the "optimum adjustment" of the paper's section 6,
+// step 4): ICP that minimises, over the rigid motion of the source,
+//   (1 - lambda) sum w_i (n_i . (T p_i - q_i))^2  +  lambda sum w_i (C_q(T p_i) - g I_p)^2
+// the point-to-plane distance (Chen and Medioni 1992) plus a photometric term (Park, Zhou and
+// Koltun, ICCV 2017): C_q is the target's luminance continued along its tangent plane by its
+// local gradient, g the source-to-target exposure gain (re-estimated each iteration, so a
+// brightness change between frames costs nothing). Weights w_i are Cauchy (robust to outliers);
+// pairs farther than the level's distance or with opposing normals are dropped (partial
+// overlap). Levels run coarse to fine on voxel-downsampled clouds.
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/geometry/point_cloud.h"
+#include "core/registration/point_tree.h"
+
+namespace colorscan::core {
+
+struct IcpLevel {
+  float voxel_mm = 1.0f;          // both clouds are downsampled to this (0: used as given)
+  float max_distance_mm = 2.0f;   // farther pairs are dropped
+  int max_iterations = 30;
+  bool photometric = true;        // the color term applies at this level (when color_weight > 0)
+};
+
+struct IcpOptions {
+  // Color guides the coarse levels (where geometry alone can slide along smooth, symmetric
+  // regions); the finest level is geometric only: shading changes as the object turns under
+  // the rig's light, so a color term there pulls by a few hundredths of a degree (measured,
+  // docs/merging.md).
+  std::vector<IcpLevel> levels = {{2.0f, 6.0f, 30, true}, {1.0f, 2.0f, 30, true}, {0.5f, 0.8f, 30, false}};
+  double color_weight = 0.05;        // lambda above, 0..1 (0: geometry only)
+  float max_normal_angle_deg = 60;   // pairs whose normals differ more are dropped
+  double stop_rotation_rad = 1e-6;   // an iteration that moves less than this ...
+  double stop_translation_mm = 1e-5; // ... and this ends the level
+  int max_source_points = 30000;     // per level, an even subsample of the source beyond this
+  bool drop_boundary_pairs = true;   // drop pairs with a point on either cloud's edge
+};
+
+struct IcpResult {
+  Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();
+  double fitness = 0;        // share of source points paired at the last level (higher is better)
+  double rms_mm = 0;         // point-to-plane RMS of the pairs at the last level (lower is better)
+  double color_rms = 0;      // luminance RMS of the pairs after the gain, 0..1 (lower is better)
+  double gain = 1;           // target luminance over source luminance
+  std::size_t pairs = 0;
+  // Gauss-Newton information of the last level's point-to-plane term, for a left perturbation
+  // [rotation (rad), translation (mm)] of the transform in target coordinates.
+  Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
+// A cloud prepared to be an ICP target at one level: its k-d tree, and for the photometric
+// term its luminance and the luminance gradient in each tangent plane (least squares over the
+// neighbours of d . P(q_j - q) = I_j - I_q with n . d = 0, Park et al. 2017, Eq. 10).
+struct IcpTarget {
+  PointCloud cloud;  // with normals
+  PointTree tree;
+  std::vector<float> luma;               // 0..1; empty without colors
+  std::vector<Eigen::Vector3f> gradient; // per mm; empty without colors
+  // Points on the edge of the scanned surface (their neighbours lie to one side): pairs that
+  // involve one are dropped, since beyond a frame's edge the nearest point is not the partner.
+  std::vector<char> boundary;
+  explicit IcpTarget(PointCloud c);      // builds the tree, the boundary flags and, with colors, the gradients
+};
+
+// The same registration on clouds already downsampled and prepared, one per level, coarse to
+// fine (levels[k].voxel_mm is then not used). Registering many pairs of the same frames this
+// way prepares each frame once.
+IcpResult RefineIcpPrepared(const std::vector<const IcpTarget*>& source_levels,
+                            const std::vector<const IcpTarget*>& target_levels,
+                            const Eigen::Isometry3d& initial_target_from_source, const IcpOptions& options);
+
+// Both clouds need normals at full resolution (EstimateNormals); the target's are used for the
+// plane term. Colors are used when both have them.
+IcpResult RefineIcp(const PointCloud& source, const PointCloud& target, const Eigen::Isometry3d& initial_target_from_source,
+                    const IcpOptions& options = {});
+
+}  // namespace colorscan::core

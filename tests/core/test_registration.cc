@@ -1,0 +1,194 @@
+// Registration on synthetic views with known answers: Kabsch, normals and curvature, features
+// that survive a brightness change, initial alignment from any rotation (a flip included),
+// ICP to the floor the figures need, pose-graph pruning of a wrong edge, support removal.
+#include <gtest/gtest.h>
+
+#include "core/common/errors.h"
+#include "core/registration/cloud_geometry.h"
+#include "core/registration/features.h"
+#include "core/registration/global_alignment.h"
+#include "core/registration/icp.h"
+#include "core/registration/kabsch.h"
+#include "core/registration/pose_graph.h"
+#include "core/registration/support_removal.h"
+#include "tests/core/registration_fixtures.h"
+
+namespace colorscan::core {
+namespace {
+
+using testing_support::Pose;
+using testing_support::ViewOf;
+
+double AngleBetweenDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) { return RotationAngleDeg(a.inverse() * b); }
+
+TEST(Kabsch, RecoversAKnownTransformExactly) {
+  const Eigen::Isometry3d truth = Pose(137, {0.3, -1, 0.5}, {12, -40, 7});
+  std::vector<Eigen::Vector3d> s = {{0, 0, 0}, {10, 0, 0}, {0, 20, 0}, {3, 4, 30}, {-7, 2, 1}}, t;
+  for (const auto& p : s) t.push_back(truth * p);
+  bool ok = false;
+  const Eigen::Isometry3d found = Kabsch(s, t, nullptr, &ok);
+  ASSERT_TRUE(ok);
+  EXPECT_LT((found.matrix() - truth.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(Kabsch, RefusesCollinearPoints) {
+  bool ok = true;
+  Kabsch({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, nullptr, &ok);
+  EXPECT_FALSE(ok);
+}
+
+TEST(EstimateNormals, SphereNormalsAreRadialAndFaceTheViewpoint) {
+  const TriangleMesh sphere = hw::sim::MakeSphere({0, 0, 0}, 20, 60, {200, 200, 200});
+  PointCloud cloud = ViewOf(sphere, {0, 0, 1}, 0.8f, 0.0f, 1);
+  EstimateNormals(&cloud, {16, Eigen::Vector3f(0, 0, 500)});
+  double worst_deg = 0;
+  for (std::size_t i = 0; i < cloud.size(); i += 7)
+    worst_deg = std::max(worst_deg, std::acos(std::min(1.0f, cloud.normals[i].dot(cloud.positions_mm[i].normalized()))) * 180 / M_PI);
+  EXPECT_LT(worst_deg, 3.0);
+}
+
+TEST(EstimateNormals, CurvatureIsZeroOnAPlaneAndPositiveOnASphere) {
+  PointCloud plane = ViewOf(hw::sim::MakeRectangle({0, 0, 0}, {40, 0, 0}, {0, 40, 0}, 10, 10, {100, 100, 100}),
+                            {0, 0, 1}, 0.5f, 0.0f, 1);
+  EstimateNormals(&plane);
+  PointCloud sphere = ViewOf(hw::sim::MakeSphere({0, 0, 0}, 5, 60, {200, 200, 200}), {0, 0, 1}, 0.3f, 0.0f, 1);
+  EstimateNormals(&sphere);
+  EXPECT_LT(plane.curvature[plane.size() / 2], 1e-4f);
+  EXPECT_GT(sphere.curvature[0], 1e-3f);
+}
+
+TEST(Features, DescriptorsDoNotChangeWithBrightness) {
+  const TriangleMesh figurine = hw::sim::MakeFigurine();
+  PointCloud bright = VoxelDownsample(ViewOf(figurine, {1, 0, 0.3f}, 0.7f, 0.0f, 3), 2.0f);
+  EstimateNormals(&bright);
+  PointCloud dim = bright;
+  for (auto& c : dim.colors)
+    for (auto& v : c) v = std::uint8_t(v * 0.6f);
+  const Features a = ComputeFeatures(bright), b = ComputeFeatures(dim);
+  ASSERT_GT(a.keypoints.size(), 50u);
+  // Saliency may pick a few different keypoints; the descriptors of a shared one must agree.
+  int shared = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < a.keypoints.size(); ++i)
+    for (std::size_t j = 0; j < b.keypoints.size(); ++j)
+      if (a.keypoints[i] == b.keypoints[j]) {
+        ++shared;
+        worst = std::max(worst, double((a.descriptors.row(i) - b.descriptors.row(j)).norm() / a.descriptors.row(i).norm()));
+      }
+  EXPECT_GT(shared, int(a.keypoints.size()) / 2);
+  EXPECT_LT(worst, 0.25);
+}
+
+// Two views of the figurine 70 degrees apart, the second also flipped upside down and moved.
+class PairAlignment : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const TriangleMesh figurine = hw::sim::MakeFigurine();
+    target_full_ = ViewOf(figurine, {1, 0, 0.2f}, 0.4f, 0.02f, 1);
+    const Eigen::Isometry3d object_view2 = Pose(70, {0, 0, 1}, {0, 0, 0});
+    // The second view sees the object turned by 70 degrees: points of the turned view, then
+    // moved (flipped) into the second frame's coordinates.
+    PointCloud view2 = ViewOf(figurine, (object_view2.linear() * Eigen::Vector3d(1, 0, 0.2)).cast<float>(), 0.4f, 0.02f, 2);
+    frame2_from_object_ = Pose(180, {1, 0.2, 0}, {30, -20, 55}) * Pose(25, {0, 0, 1}, {0, 0, 0});
+    source_full_ = Transformed(view2, frame2_from_object_);
+    for (auto& c : source_full_.colors)  // the second frame is darker
+      for (auto& v : c) v = std::uint8_t(v * 0.75f);
+    EstimateNormals(&target_full_, {16, Eigen::Vector3f(500, 0, 100)});
+    EstimateNormals(&source_full_, {16, (frame2_from_object_ * Eigen::Vector3d(500, 0, 100)).cast<float>()});
+    // target (object) from source (frame 2)
+    truth_ = frame2_from_object_.inverse();
+  }
+  PointCloud target_full_, source_full_;
+  Eigen::Isometry3d frame2_from_object_, truth_;
+};
+
+TEST_F(PairAlignment, InitialAlignmentFindsAFlippedPoseWithinAFewDegrees) {
+  PointCloud s = VoxelDownsample(source_full_, 2.0f), t = VoxelDownsample(target_full_, 2.0f);
+  EstimateNormals(&s, {16, (frame2_from_object_ * Eigen::Vector3d(500, 0, 100)).cast<float>()});
+  EstimateNormals(&t, {16, Eigen::Vector3f(500, 0, 100)});
+  const PointTree tree(t.positions_mm);
+  const GlobalAlignment g = AlignGlobally(s, ComputeFeatures(s), t, ComputeFeatures(t), tree);
+  ASSERT_TRUE(g.found);
+  EXPECT_LT(AngleBetweenDeg(g.target_from_source, truth_), 5.0);
+  EXPECT_LT(TranslationAtMm(g.target_from_source.inverse() * truth_, Eigen::Vector3d(0, 0, 0)), 5.0);
+}
+
+TEST_F(PairAlignment, IcpFromTheInitialAlignmentReachesTheFloor) {
+  // Start 3 degrees and 2 mm off, as an initial alignment leaves it.
+  const Eigen::Isometry3d start = Pose(3, {1, 1, 0}, {2, 0, -1}) * truth_;
+  const IcpResult r = RefineIcp(source_full_, target_full_, start);
+  EXPECT_LT(AngleBetweenDeg(r.target_from_source, truth_), 0.05);
+  EXPECT_LT(TranslationAtMm(r.target_from_source * truth_.inverse(), Eigen::Vector3d(0, 0, 0)), 0.05);
+  EXPECT_GT(r.fitness, 0.3);
+  EXPECT_LT(r.rms_mm, 0.06);
+  EXPECT_NEAR(r.gain, 1 / 0.75, 0.05);  // the photometric term's exposure gain
+}
+
+TEST(PoseGraph, ClosesTheLoopAndDropsAWrongEdge) {
+  // Five frames around a loop, exact relative poses but one edge 10 degrees wrong.
+  std::vector<Eigen::Isometry3d> truth;
+  for (int k = 0; k < 5; ++k) truth.push_back(Pose(72.0 * k, {0, 0, 1}, {5.0 * k, 0, 0}));
+  std::vector<PoseGraphEdge> edges;
+  for (int i = 0; i < 5; ++i)
+    for (int j = i + 1; j < 5; ++j) {
+      PoseGraphEdge e;
+      e.i = i, e.j = j;
+      e.i_from_j = truth[i].inverse() * truth[j];
+      e.information = Eigen::Matrix<double, 6, 6>::Identity() * 1000;
+      if (i == 1 && j == 3) e.i_from_j = Pose(10, {1, 0, 0}, {0, 0, 0}) * e.i_from_j, e.information *= 50;
+      edges.push_back(e);
+    }
+  std::vector<Eigen::Isometry3d> start(5, Eigen::Isometry3d::Identity());
+  std::vector<double> weights;
+  for (const auto& e : edges) weights.push_back(e.information.trace());
+  std::vector<bool> connected;
+  start = SpanningTreePoses(5, edges, weights, 0, &connected);
+  const PoseGraphResult r = OptimizePoseGraph(start, &edges);
+  EXPECT_EQ(r.edges_dropped, 1);
+  for (const auto& e : edges) EXPECT_EQ(e.kept, !(e.i == 1 && e.j == 3));
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_TRUE(r.connected[k]);
+    EXPECT_LT(AngleBetweenDeg(r.model_from_frame[k], truth[k]), 1e-4) << "frame " << k;
+  }
+}
+
+TEST(SupportRemoval, RemovesTheStaticPlinthAndKeepsTheMovingObject) {
+  const TriangleMesh figurine = hw::sim::MakeFigurine();
+  const PointCloud plinth = ViewOf(hw::sim::MakeRectangle({-80, -80, 0}, {160, 0, 0}, {0, 160, 0}, 40, 40, {90, 90, 90}),
+                                   {0, 0, 1}, 0.5f, 0.01f, 9);
+  std::vector<PointCloud> frames;
+  std::vector<std::size_t> object_points;
+  for (int f = 0; f < 4; ++f) {
+    // The object turned by 50 degrees a frame, resting on z = 0 (its lowest point).
+    const Eigen::Isometry3d pose = Pose(50.0 * f, {0, 0, 1}, {0, 0, 0});
+    PointCloud object = Transformed(ViewOf(figurine, (pose.linear().transpose() * Eigen::Vector3d(1, 0.3, 0.6)).cast<float>(), 0.5f, 0.01f, f), pose);
+    float lowest = 1e9f;
+    for (const auto& p : figurine.vertices_mm) lowest = std::min(lowest, (pose.cast<float>() * p).z());
+    for (auto& p : object.positions_mm) p.z() -= lowest;
+    object_points.push_back(object.size());
+    PointCloud frame = object;
+    frame.positions_mm.insert(frame.positions_mm.end(), plinth.positions_mm.begin(), plinth.positions_mm.end());
+    frame.colors.insert(frame.colors.end(), plinth.colors.begin(), plinth.colors.end());
+    frames.push_back(frame);
+  }
+  const SupportModel model = RemoveSupport(&frames);
+  ASSERT_TRUE(model.plane.has_value());
+  EXPECT_NEAR(std::abs((*model.plane)(2)), 1.0, 1e-3);
+  for (int f = 0; f < 4; ++f) {
+    std::size_t low = 0;
+    for (const auto& p : frames[f].positions_mm) low += p.z() < 0.4f;
+    EXPECT_EQ(low, 0u) << "frame " << f;  // nothing of the plinth left
+    EXPECT_GT(frames[f].size(), std::size_t(0.97 * object_points[f])) << "frame " << f;
+    EXPECT_LE(frames[f].size(), object_points[f]);
+  }
+}
+
+TEST(SupportRemoval, RefusesAnInvalidOption) {
+  std::vector<PointCloud> frames(3);
+  SupportRemovalOptions o;
+  o.static_share = 0;
+  EXPECT_THROW(RemoveSupport(&frames, o), InputError);
+}
+
+}  // namespace
+}  // namespace colorscan::core
