@@ -30,12 +30,12 @@ struct IcpOptions {
   // regions); the finest level is geometric only: shading changes as the object turns under
   // the rig's light, so a color term there pulls by a few hundredths of a degree (measured,
   // docs/merging.md).
-  std::vector<IcpLevel> levels = {{2.0f, 6.0f, 30, true}, {1.0f, 2.0f, 30, true}, {0.5f, 0.8f, 30, false}};
+  std::vector<IcpLevel> levels = {{2.0f, 6.0f, 20, true}, {1.0f, 2.0f, 20, true}, {0.5f, 0.8f, 30, false}};
   double color_weight = 0.05;        // lambda above, 0..1 (0: geometry only)
   float max_normal_angle_deg = 60;   // pairs whose normals differ more are dropped
   double stop_rotation_rad = 1e-6;   // an iteration that moves less than this ...
   double stop_translation_mm = 1e-5; // ... and this ends the level
-  int max_source_points = 30000;     // per level, an even subsample of the source beyond this
+  int max_source_points = 15000;     // per level, an even subsample of the source beyond this
   bool drop_boundary_pairs = true;   // drop pairs with a point on either cloud's edge
 };
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <random>
-#include <unordered_set>
+#include <unordered_map>
 
 #include <Eigen/Eigenvalues>
 
@@ -23,36 +23,34 @@ Cell CellOf(const Eigen::Vector3f& p, float voxel_mm) {
   return Cell(int(std::floor(p.x() / voxel_mm)), int(std::floor(p.y() / voxel_mm)), int(std::floor(p.z() / voxel_mm)));
 }
 
-std::unordered_set<std::uint64_t> OccupiedCells(const PointCloud& frame, float voxel_mm) {
-  std::unordered_set<std::uint64_t> cells;
-  cells.reserve(frame.size() / 4 + 1);
-  for (const auto& p : frame.positions_mm) cells.insert(CellKey(CellOf(p, voxel_mm)));
-  return cells;
-}
-
-bool NearOccupied(const std::unordered_set<std::uint64_t>& cells, const Cell& c) {
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz)
-        if (cells.count(CellKey(c + Cell(dx, dy, dz)))) return true;
-  return false;
-}
-
-// Per frame, which points most other frames also have.
+// Per frame, which points most other frames also have. One map from cell to the set of frames
+// (a bit each) with a point in it; a point's cell and its 26 neighbours are OR-ed, so "within
+// about a cell" costs 27 look-ups whatever the number of frames. Frames past the 64th are
+// tested against the first 64.
 std::vector<std::vector<bool>> StaticMasks(const std::vector<PointCloud>& frames, const SupportRemovalOptions& o) {
-  std::vector<std::unordered_set<std::uint64_t>> cells(frames.size());
-  for (std::size_t f = 0; f < frames.size(); ++f) cells[f] = OccupiedCells(frames[f], o.voxel_mm);
-  const int needed = std::max(1, int(std::ceil(o.static_share * double(frames.size() - 1))));
+  const std::size_t tracked = std::min<std::size_t>(frames.size(), 64);
+  std::unordered_map<std::uint64_t, std::uint64_t> frames_in_cell;
+  for (std::size_t f = 0; f < tracked; ++f)
+    for (const auto& p : frames[f].positions_mm) frames_in_cell[CellKey(CellOf(p, o.voxel_mm))] |= std::uint64_t(1) << f;
+  const int needed = std::max(1, int(std::ceil(o.static_share * double(tracked - 1))));
   std::vector<std::vector<bool>> masks(frames.size());
   for (std::size_t f = 0; f < frames.size(); ++f) {
     masks[f].assign(frames[f].size(), false);
-#pragma omp parallel for schedule(dynamic, 1024)
-    for (std::int64_t i = 0; i < std::int64_t(frames[f].size()); ++i) {
+    const std::uint64_t self = f < tracked ? std::uint64_t(1) << f : 0;
+    std::unordered_map<std::uint64_t, bool> verdict;  // per cell of this frame
+    for (std::size_t i = 0; i < frames[f].size(); ++i) {
       const Cell c = CellOf(frames[f].positions_mm[i], o.voxel_mm);
-      int seen = 0;
-      for (std::size_t g = 0; g < frames.size() && seen < needed; ++g)
-        if (g != f && NearOccupied(cells[g], c)) ++seen;
-      masks[f][i] = seen >= needed;
+      const auto [it, added] = verdict.try_emplace(CellKey(c), false);
+      if (added) {
+        std::uint64_t seen = 0;
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz)
+              if (const auto cell = frames_in_cell.find(CellKey(c + Cell(dx, dy, dz))); cell != frames_in_cell.end())
+                seen |= cell->second;
+        it->second = __builtin_popcountll(seen & ~self) >= needed;
+      }
+      masks[f][i] = it->second;
     }
   }
   return masks;

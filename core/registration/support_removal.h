@@ -18,7 +18,9 @@
 namespace colorscan::core {
 
 struct SupportRemovalOptions {
-  float voxel_mm = 1.0f;            // the static test's cell; points within about one cell match
+  // The static test's cell; points within about one cell match. A static surface is sampled by
+  // the same laser steps and rows in every frame, so its points repeat to within the noise.
+  float voxel_mm = 0.5f;
   double static_share = 0.5;        // a point is static when at least this share of the other frames has it (0..1]
   float plane_margin_mm = 0.5f;     // points closer than this to the support plane (or beyond it) are support
   int ransac_iterations = 300;      // plane hypotheses
