@@ -22,6 +22,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # GUI tests under a virtual X server with software OpenGL, and screenshots
   xvfb xauth libgl1-mesa-dri mesa-utils imagemagick
+  # the merge's peer benchmark (bench/merge_peer_open3d.py): Open3D's registration pipeline
+  python3-open3d
 )
 
 missing=()
