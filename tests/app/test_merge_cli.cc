@@ -11,12 +11,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct MergeRun {
   int exit_code;
   std::string err;
 };
 
-Run Merge(const std::string& arguments, const fs::path& dir) {
+MergeRun Merge(const std::string& arguments, const fs::path& dir) {
   const std::string err = (dir / "stderr.txt").string();
   const std::string command = std::string(COLORSCAN_CLI) + " merge " + arguments + " > /dev/null 2> " + err;
   const int status = std::system(command.c_str());
@@ -36,14 +36,14 @@ class MergeCli : public ::testing::Test {
 };
 
 TEST_F(MergeCli, AMissingProjectIsExit2NamingIt) {
-  const Run r = Merge((dir_ / "nowhere").string(), dir_);
+  const MergeRun r = Merge((dir_ / "nowhere").string(), dir_);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
 }
 
 TEST_F(MergeCli, AFolderWithoutProjectJsonIsExit2) {
   fs::create_directories(dir_ / "p");
-  const Run r = Merge((dir_ / "p").string(), dir_);
+  const MergeRun r = Merge((dir_ / "p").string(), dir_);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("project.json"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "p" / "registration.json"));
@@ -52,7 +52,7 @@ TEST_F(MergeCli, AFolderWithoutProjectJsonIsExit2) {
 TEST_F(MergeCli, InvalidJsonIsExit2AndNothingIsWritten) {
   fs::create_directories(dir_ / "p");
   std::ofstream(dir_ / "p" / "project.json") << "{ \"format\": ";
-  const Run r = Merge((dir_ / "p").string(), dir_);
+  const MergeRun r = Merge((dir_ / "p").string(), dir_);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("project.json"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "p" / "registration.json"));
