@@ -24,6 +24,7 @@ Usage: bench/merge_peer_open3d.py PROJECT COLORSCAN_CLI
 read for the errors only.)
 """
 import json
+import resource
 import subprocess
 import sys
 import time
@@ -115,6 +116,7 @@ def main():
     start = time.perf_counter()
     subprocess.run([cli, "merge", project, "--quiet", "--allow-unregistered"], check=True)
     ours_s = time.perf_counter() - start
+    ours_cpu = resource.getrusage(resource.RUSAGE_CHILDREN).ru_utime
     registration = json.load(open(project + "/registration.json"))
     ours = [np.array(f["model_from_frame"]) if f["registered"] else None for f in registration["frames"]]
     plane = np.array(registration["support_plane"])
@@ -125,19 +127,21 @@ def main():
 
     clouds = load_frames(project, plane)
     points = sum(len(np.asarray(c.points)) for c in clouds)
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     theirs = open3d_merge(clouds)
     theirs_s = time.perf_counter() - start
+    theirs_cpu = time.process_time() - cpu_start
 
     ours_rot, ours_trans = pose_errors(ours, truth_poses, centre)
     theirs_rot, theirs_trans = pose_errors(theirs, truth_poses, centre)
     print(f"frames {len(clouds)}, object points {points}")
-    print("| pipeline | time (s) | max rotation error (deg) | max translation error at the centre (mm) | frames within 0.05 deg / 0.05 mm |")
-    print("|---|---|---|---|---|")
-    for name, secs, rot, trans in (("colorscan merge", ours_s, ours_rot, ours_trans),
-                                   ("Open3D 0.16 (FPFH+RANSAC, ICP, pose graph)", theirs_s, theirs_rot, theirs_trans)):
+    print("| pipeline | wall time (s) | CPU time (s) | max rotation error (deg) | max translation error at the centre (mm) | frames within 0.05 deg / 0.05 mm |")
+    print("|---|---|---|---|---|---|")
+    for name, secs, cpu, rot, trans in (("colorscan merge", ours_s, ours_cpu, ours_rot, ours_trans),
+                                        ("Open3D 0.16 (FPFH+RANSAC, ICP, pose graph)", theirs_s, theirs_cpu, theirs_rot,
+                                         theirs_trans)):
         good = sum(1 for r, t in zip(rot, trans) if r < 0.05 and t < 0.05)
-        print(f"| {name} | {secs:.1f} | {np.nanmax(rot):.4f} | {np.nanmax(trans):.4f} | {good} of {len(rot)} |")
+        print(f"| {name} | {secs:.1f} | {cpu:.1f} | {np.nanmax(rot):.4f} | {np.nanmax(trans):.4f} | {good} of {len(rot)} |")
     print(f"ratios (Open3D / colorscan): time {theirs_s / ours_s:.2f}, max rotation error "
           f"{np.nanmax(theirs_rot) / max(np.nanmax(ours_rot), 1e-12):.2f}, max translation error "
           f"{np.nanmax(theirs_trans) / max(np.nanmax(ours_trans), 1e-12):.2f}")
