@@ -3,15 +3,15 @@ colorscan_library(colorscan_app
   project/project.cc
   scan/scan_session.cc
   demo/demo.cc
-  evaluation/ground_truth.cc
-  merge/merge_accuracy.cc
-  merge/merge_job.cc)
+  evaluation/ground_truth.cc)
 target_link_libraries(colorscan_app PUBLIC colorscan_hardware colorscan_core PRIVATE nlohmann_json::nlohmann_json)
 
 add_subdirectory(cli)
 if(COLORSCAN_BUILD_GUI)
   add_subdirectory(gui)
 endif()
+# The merge job and its evaluation (issue 5).
+target_sources(colorscan_app PRIVATE merge/merge_accuracy.cc merge/merge_job.cc)
 # The merge's evaluation (app/merge/merge_accuracy.cc) runs its nearest-point queries in parallel.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(colorscan_app PRIVATE OpenMP::OpenMP_CXX)
