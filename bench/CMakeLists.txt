@@ -14,3 +14,7 @@ if(COLORSCAN_BUILD_GUI)
   target_link_libraries(colorscan-bench-viewport PRIVATE colorscan_ui benchmark::benchmark)
   colorscan_warnings(colorscan-bench-viewport)
 endif()
+# colorscan-merge-eval: a merged simulated project against its ground truth (docs/merging.md).
+add_executable(colorscan-merge-eval merge_eval_main.cc)
+target_link_libraries(colorscan-merge-eval PRIVATE colorscan_app nlohmann_json::nlohmann_json)
+colorscan_warnings(colorscan-merge-eval)

@@ -28,6 +28,9 @@ colorscan_library(colorscan_core
   frame/frame_geometry.cc
   frame/organized_frame.cc
   geometry/model_frame.cc
+  fusion/cloud_fusion.cc
+  fusion/mesh_cleanup.cc
+  fusion/sparse_tsdf.cc
   image/bayer.cc
   image/line_region.cc
   image/png_codec.cc
@@ -54,6 +57,15 @@ colorscan_library(colorscan_core
   laserline/line_rows.cc
   laserline/site_scan.cc
   pipeline/frame_pipeline.cc
+  registration/cloud_geometry.cc
+  registration/features.cc
+  registration/frame_registration.cc
+  registration/global_alignment.cc
+  registration/icp.cc
+  registration/kabsch.cc
+  registration/point_tree.cc
+  registration/pose_graph.cc
+  registration/support_removal.cc
   render/point_render.cc
   texture/color_mapping.cc
   triangulation/line_triangulator.cc

@@ -23,7 +23,7 @@ packages=(
   # GUI tests under a virtual X server with software OpenGL, and screenshots
   xvfb xauth libgl1-mesa-dri mesa-utils imagemagick
   # interoperability tests: VTK's and Open3D's readers from Python (tests/interop, issue 8)
-  python3-vtk9 python3-open3d
+  python3-vtk9 python3-open3d  # Open3D also runs the merge peer benchmark (bench/merge_peer_open3d.py)
   # libFuzzer targets of the model readers (fuzz/, docs/fuzzing.md), built with clang
   clang libclang-rt-14-dev
   # the .deb install check in a fresh Debian 12 chroot (docs/packaging.md)

@@ -17,5 +17,6 @@ void AddDevicesCommand(CLI::App& app, Runner& run);
 void AddCaptureCommand(CLI::App& app, Runner& run);
 void AddRigCommand(CLI::App& app, Runner& run);  // rig check
 void AddCalibrateCommand(CLI::App& app, Runner& run);
+void AddMergeCommand(CLI::App& app, Runner& run);
 
 }  // namespace colorscan::app::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   app::cli::AddCaptureCommand(app, run);
   app::cli::AddRigCommand(app, run);
   app::cli::AddCalibrateCommand(app, run);
+  app::cli::AddMergeCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

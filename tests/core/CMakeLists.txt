@@ -21,3 +21,8 @@ colorscan_test(test_core
   LABELS core)
 # Inputs the fuzzers found (tests/core/fuzz_regressions/) are replayed by test_bad_model_files.
 target_compile_definitions(test_core PRIVATE COLORSCAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# Registration and fusion on synthetic views of the simulator's figurine (known transforms).
+colorscan_test(test_registration
+  SOURCES test_registration.cc test_fusion.cc
+  LIBS colorscan_hardware colorscan_core
+  LABELS core)
