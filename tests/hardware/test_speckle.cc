@@ -64,8 +64,11 @@ TEST(Speckle, PixelsWithoutLaserLightAreLeftAlone) {
   std::vector<char> some(64 * 64, 0);
   some[100] = 1;
   const std::vector<float> pattern = SpecklePattern(rig, some, 3);
-  for (std::size_t i = 0; i < pattern.size(); ++i)
-    if (i != 100) EXPECT_EQ(pattern[i], 1.f);
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (i != 100) {
+      EXPECT_EQ(pattern[i], 1.f);
+    }
+  }
 }
 
 // A quarter of the default sweep (every 4th step) of the built-in object with the true
