@@ -3,30 +3,9 @@
 #include <algorithm>
 
 #include "core/calibration/target_laser_line.h"
+#include "hardware/laser_off_guard.h"
 
 namespace colorscan::app {
-namespace {
-
-// Turns the laser off when the scope ends, whichever way it ends.
-class LaserOff {
- public:
-  explicit LaserOff(hw::Laser& laser) : laser_(laser) {}
-  ~LaserOff() {
-    try {
-      laser_.SetOn(false);
-    } catch (...) {
-      // Nothing more can be done from a destructor; the hardware watchdog is the last guard.
-    }
-  }
-  LaserOff(const LaserOff&) = delete;
-  LaserOff& operator=(const LaserOff&) = delete;
-
- private:
-  hw::Laser& laser_;
-};
-
-}  // namespace
-
 hw::Picture CaptureTargetPicture(hw::Rig& rig, std::chrono::milliseconds timeout) {
   rig.laser->SetOn(false);
   rig.filter->MoveTo(hw::Filter::Position::kOpen);
@@ -37,7 +16,7 @@ std::vector<core::TargetLaserPoints> SweepOverTarget(hw::Rig& rig, const core::C
                                                      const core::TwoPlaneTarget& target,
                                                      const LaserSweepOptions& options, core::Progress& progress,
                                                      bool* cancelled) {
-  LaserOff off(*rig.laser);
+  hw::LaserOffGuard off(*rig.laser);
   *cancelled = false;
   std::vector<core::TargetLaserPoints> steps;
   rig.laser->SetOn(false);
@@ -54,7 +33,7 @@ std::vector<core::TargetLaserPoints> SweepOverTarget(hw::Rig& rig, const core::C
     hw::Picture picture;
     {
       rig.laser->SetOn(true);
-      LaserOff off_after_picture(*rig.laser);
+      hw::LaserOffGuard off_after_picture(*rig.laser);
       picture = rig.camera->Grab(options.grab_timeout);
     }
     const auto samples = core::ExtractTargetLaserLine(picture.image, picture.format, options.line);

@@ -9,30 +9,12 @@
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
 #include "core/io/ply.h"
+#include "hardware/laser_off_guard.h"
 #include "hardware/safety/laser_watchdog.h"
 #include "hardware/sim/sim_world.h"
 
 namespace colorscan::app {
 namespace {
-
-// Turns the laser off when the scope ends, whichever way it ends (return, exception).
-class LaserOffGuard {
- public:
-  explicit LaserOffGuard(hw::Laser& laser) : laser_(laser) {}
-  ~LaserOffGuard() {
-    try {
-      laser_.SetOn(false);
-    } catch (...) {
-      // Nothing more can be done from a destructor; the hardware layer's watchdog is the
-      // last line of defence.
-    }
-  }
-  LaserOffGuard(const LaserOffGuard&) = delete;
-  LaserOffGuard& operator=(const LaserOffGuard&) = delete;
-
- private:
-  hw::Laser& laser_;
-};
 
 // Reopens a lost camera with the laser off (it is turned back on for a laser picture).
 void Reconnect(hw::Rig& rig, bool laser_picture, hw::LaserWatchdog& watchdog) {
@@ -66,7 +48,7 @@ hw::Picture GrabLaserPicture(hw::Rig& rig, const FrameScanOptions& options, hw::
                              int& reconnects_left) {
   watchdog.Kick();
   rig.laser->SetOn(true);
-  LaserOffGuard off(*rig.laser);
+  hw::LaserOffGuard off(*rig.laser);
   hw::Picture picture = GrabWithRetries(rig, options, watchdog, reconnects_left, true);
   // Tripped during the picture: it may have been taken with the laser off, and the controlling
   // thread was not in control; the frame fails rather than use it.
@@ -104,7 +86,7 @@ bool WaitWhilePaused(const FrameScanOptions& options, core::Progress& progress) 
 core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibration, const FrameScanOptions& options,
                                core::Progress& progress, bool* cancelled) {
   RequireScanningDevices(rig);
-  LaserOffGuard off(*rig.laser);
+  hw::LaserOffGuard off(*rig.laser);
   hw::LaserWatchdog watchdog(*rig.laser, {rig.watchdog_timeout, rig.interlock_closed});
   *cancelled = false;
   core::FramePipeline pipeline(calibration, rig.sweep.first_step, rig.sweep.step_count, options.pipeline);

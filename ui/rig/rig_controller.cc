@@ -9,6 +9,7 @@
 #include "app/project/project.h"
 #include "app/scan/scan_session.h"
 #include "core/common/errors.h"
+#include "hardware/laser_off_guard.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
 #include "ui/rig/device_tap.h"
@@ -25,24 +26,6 @@ constexpr std::chrono::milliseconds kLivePictureInterval{150};
 constexpr int kMaxAlignmentSeconds = 600;
 
 std::string Local(const QString& path) { return QFile::encodeName(path).toStdString(); }
-
-// Turns the laser off when the scope ends, whichever way.
-class LaserOffGuard {
- public:
-  explicit LaserOffGuard(hw::Laser& laser) : laser_(laser) {}
-  ~LaserOffGuard() {
-    try {
-      laser_.SetOn(false);
-    } catch (...) {
-      // The device failed; nothing more can be done from here.
-    }
-  }
-  LaserOffGuard(const LaserOffGuard&) = delete;
-  LaserOffGuard& operator=(const LaserOffGuard&) = delete;
-
- private:
-  hw::Laser& laser_;
-};
 
 }  // namespace
 
@@ -198,7 +181,7 @@ void RigController::TakePicture(bool laser) {
   try {
     if (alignment_timer_ != nullptr && alignment_timer_->isActive()) StopAlignment();
     rig_->filter->MoveTo(laser ? hw::Filter::Position::kClosed : hw::Filter::Position::kOpen);
-    LaserOffGuard off(*rig_->laser);
+    hw::LaserOffGuard off(*rig_->laser);
     if (laser) rig_->laser->SetOn(true);
     const hw::Picture picture = rig_->camera->Grab(kGrabTimeout);
     (void)picture;  // shown through the camera tap, unthrottled below
