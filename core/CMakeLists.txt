@@ -38,6 +38,7 @@ colorscan_library(colorscan_core
   image/image_file.cc
   io/atomic_file.cc
   io/atomic_writer.cc
+  io/file_extension.cc
   io/json_fields.cc
   io/lzf.cc
   io/mapped_file.cc

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/common/errors.h"
+#include "core/io/file_extension.h"
 
 namespace colorscan::core {
 
@@ -17,8 +18,7 @@ std::vector<std::string> ListPictureFiles(const std::string& directory) {
   std::vector<std::string> files;
   for (const auto& entry : fs::directory_iterator(directory)) {
     if (!entry.is_regular_file()) continue;
-    std::string ext = entry.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    const std::string ext = LowerCaseExtension(entry.path().string());
     if (ext == ".png" || ext == ".jpg" || ext == ".jpeg") files.push_back(entry.path().string());
   }
   std::sort(files.begin(), files.end());

@@ -10,15 +10,10 @@
 
 #include "core/common/errors.h"
 #include "core/io/ply.h"
+#include "core/io/file_extension.h"
 
 namespace colorscan::core {
 namespace {
-
-std::string LowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 Rgb8 ToRgb8(double r, double g, double b) {  // 0..1 each
   auto q = [](double x) { return static_cast<std::uint8_t>(std::lround(std::clamp(x, 0.0, 1.0) * 255)); };
@@ -120,7 +115,7 @@ TriangleMesh ReadObj(const std::string& path) {
 }
 
 TriangleMesh ReadMesh(const std::string& path) {
-  const std::string ext = LowerExtension(path);
+  const std::string ext = LowerCaseExtension(path);
   if (ext == ".ply") return ReadPlyMesh(path);
   if (ext == ".obj") return ReadObj(path);
   throw InputError(path + ": unknown mesh format '" + ext + "' (expected .ply or .obj)");

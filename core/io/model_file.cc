@@ -9,15 +9,10 @@
 #include "core/io/ply.h"
 #include "core/io/stl.h"
 #include "core/io/xyz.h"
+#include "core/io/file_extension.h"
 
 namespace colorscan::core {
 namespace {
-
-std::string LowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 PointCloud FromMesh(TriangleMesh mesh) {
   PointCloud cloud;
@@ -64,7 +59,7 @@ std::string ModelFormatName(ModelFormat format) {
 }
 
 std::optional<ModelFormat> ModelFormatForPath(const std::string& path) {
-  const std::string ext = LowerExtension(path);
+  const std::string ext = LowerCaseExtension(path);
   if (ext == ".ply") return ModelFormat::kPly;
   if (ext == ".obj") return ModelFormat::kObj;
   if (ext == ".stl") return ModelFormat::kStl;
@@ -79,7 +74,7 @@ bool CanWrite(ModelFormat format) { return format != ModelFormat::kPcd; }
 PointCloud ReadModel(const std::string& path) {
   const auto format = ModelFormatForPath(path);
   if (!format)
-    throw InputError(path + ": unknown model format '" + LowerExtension(path) +
+    throw InputError(path + ": unknown model format '" + LowerCaseExtension(path) +
                      "' (expected .ply, .obj, .stl, .xyz, .csv or .pcd)");
   switch (*format) {
     case ModelFormat::kPly: case ModelFormat::kPlyAscii: return ReadPly(path);

@@ -15,17 +15,12 @@
 #include "core/common/errors.h"
 #include "core/io/mesh_file.h"
 #include "core/io/ply.h"
+#include "core/io/file_extension.h"
 
 namespace colorscan::ui {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string LowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 // VTK's STL reader (binary and ASCII) merges the triangles' corners into shared vertices.
 core::PointCloud ReadStl(const std::string& path) {
@@ -115,7 +110,7 @@ core::PointCloud MeshToCloud(const core::TriangleMesh& mesh) {
 LoadedModel LoadModel(const std::string& path, const std::vector<int>& frames) {
   std::error_code error;
   if (fs::is_directory(path, error)) return LoadProject(path, frames);
-  const std::string ext = LowerExtension(path);
+  const std::string ext = core::LowerCaseExtension(path);
   LoadedModel model;
   model.name = fs::path(path).filename().string();
   if (ext == ".ply") {
