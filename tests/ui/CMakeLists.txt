@@ -27,7 +27,9 @@ add_executable(test_ui_rig
 target_link_libraries(test_ui_rig PRIVATE colorscan_ui colorscan_core Qt6::Test GTest::gtest)
 colorscan_warnings(test_ui_rig)
 
-set(colorscan_xvfb ${XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+# The screen is big enough for the tests' 800x600 windows at a device pixel ratio of 2: on a
+# smaller one the window is squeezed and the scene the tests expect no longer fits in view.
+set(colorscan_xvfb ${XVFB_RUN} -a -s "-screen 0 2560x1600x24")
 add_test(NAME test_ui COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui>)
 # The same tests on a "high-DPI" screen (device pixel ratio 2), where a viewport that forgets
 # the ratio draws into a quarter of the widget.

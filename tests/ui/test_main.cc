@@ -2,6 +2,7 @@
 // the first widget exists.
 
 #include <QApplication>
+#include <QSettings>
 #include <QStandardPaths>
 
 #include <gtest/gtest.h>
@@ -16,5 +17,6 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("colorscan-tests"));
   QApplication::setApplicationName(QStringLiteral("test_ui"));
   QApplication app(argc, argv);
+  QSettings().clear();  // each run starts from no recent files and the default layout
   return RUN_ALL_TESTS();
 }

@@ -193,7 +193,11 @@ TEST_F(MainWindowTest, DragRotatesTheCameraWithOneRenderPerPaint) {
 }
 
 TEST_F(MainWindowTest, WheelZoomsIn) {
-  ASSERT_TRUE(window_.OpenFile(WriteCloud("squares.ply", TwoSquares(kRed, kGreen))));
+  // One square at the centre of the view: zooming toward the focal point keeps it in view
+  // however narrow the panels leave the viewport (two squares off-centre could leave it).
+  core::PointCloud square;
+  AddSquare(0.0f, kRed, square);
+  ASSERT_TRUE(window_.OpenFile(WriteCloud("square.ply", square)));
   const QImage before = Grab();
   const QPointF centre(window_.viewport()->width() / 2.0, window_.viewport()->height() / 2.0);
   Send(QWheelEvent(centre, window_.viewport()->mapToGlobal(centre), QPoint(), QPoint(0, 3 * 120),
@@ -203,6 +207,7 @@ TEST_F(MainWindowTest, WheelZoomsIn) {
   // extent is what grows, not its pixel count.
   const QRect red_before = Count(before, Pixel::kRed, before.rect()).bounds;
   const QRect red_after = Count(after, Pixel::kRed, after.rect()).bounds;
+  ASSERT_GT(red_before.height(), 0);
   EXPECT_GT(red_after.height(), 1.2 * red_before.height());
 }
 
