@@ -142,16 +142,12 @@ void MainWindow::CreateDocks() {
   camera_view_ = new CameraViewPanel(this);
   scan_panel_ = new ScanPanel(controller_, this);
   view_panel_ = new ViewPanel(viewport_, cloud_view_.get(), overlay_.get(), this);
-  QDockWidget* rig = add_dock(rig_panel_, tr("Rig"), QStringLiteral("rig_dock"), Qt::LeftDockWidgetArea);
+  add_dock(rig_panel_, tr("Rig"), QStringLiteral("rig_dock"), Qt::LeftDockWidgetArea);
   add_dock(camera_view_, tr("Camera"), QStringLiteral("camera_dock"), Qt::LeftDockWidgetArea);
   QDockWidget* scan = add_dock(scan_panel_, tr("Scan"), QStringLiteral("scan_dock"), Qt::RightDockWidgetArea);
   QDockWidget* view = add_dock(view_panel_, tr("View"), QStringLiteral("view_dock"), Qt::RightDockWidgetArea);
   tabifyDockWidget(scan, view);
   scan->raise();
-  // The panels start at their narrowest so the 3D view gets the width; without this the scan
-  // log's size hint decides, and in a small window the view is a strip between the panels.
-  resizeDocks({rig, scan}, {rig->minimumSizeHint().width(), scan->minimumSizeHint().width()},
-              Qt::Horizontal);
   connect(measure_tool_, &MeasureTool::measured, view_panel_, &ViewPanel::SetMeasureText);
   connect(measure_tool_, &MeasureTool::measured, this, [this](const QString& text) {
     statusBar()->showMessage(text);
