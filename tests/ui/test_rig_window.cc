@@ -134,10 +134,18 @@ TEST_F(RigWindowTest, PauseHoldsTheScanWithTheLaserOffAndCancelKeepsFinishedFram
   scan->Start();
   ASSERT_TRUE(WaitFor([&] { return !progress.isEmpty(); }, 60000));
   scan->TogglePause();
-  QTest::qWait(500);  // a picture in flight may still finish
-  const qsizetype reports = progress.size();
+  // A picture in flight may still finish, however slowly a loaded machine takes it: wait for
+  // a second without reports, then nothing more may come while paused.
+  qsizetype reports = progress.size();
+  QElapsedTimer quiet;
+  quiet.start();
+  ASSERT_TRUE(WaitFor([&] {
+    if (progress.size() != reports) reports = progress.size(), quiet.restart();
+    return quiet.elapsed() > 1000;
+  }, 60000));
   QTest::qWait(1000);
   EXPECT_EQ(progress.size(), reports);  // nothing moves while paused
+  EXPECT_TRUE(finished.isEmpty());      // paused, not over
   EXPECT_FALSE(state_.laser_on);
   EXPECT_TRUE(scan->status_text().contains("Paused"));
   scan->TogglePause();  // resume
