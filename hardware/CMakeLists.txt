@@ -32,6 +32,7 @@ colorscan_library(colorscan_hardware
   sim/line_truth.cc
   sim/ray_scene.cc
   sim/sim_devices.cc
+  sim/sim_faults.cc
   sim/speckle.cc
   sim/sim_renderer.cc
   sim/sim_rig_config.cc

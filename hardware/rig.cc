@@ -10,23 +10,32 @@
 #include "hardware/rig_config.h"
 #include "hardware/sim/builtin_objects.h"
 #include "hardware/sim/sim_devices.h"
+#include "hardware/sim/sim_faults.h"
 #include "hardware/sim/sim_world.h"
 
 namespace colorscan::hw {
 namespace {
 
-Rig MakeSimRig(sim::SimRigConfig config, const RigOptions& options) {
+Rig MakeSimRig(sim::SimRigConfig config, const RigOptions& options, const sim::SimRigSpec& spec = {}) {
   core::TriangleMesh object =
       options.object_path.empty() ? sim::MakeFigurine() : sim::LoadObjectMesh(options.object_path);
   auto world = std::make_shared<sim::SimWorld>(std::move(config), std::move(object), options.seed);
+  auto faults = std::make_shared<sim::FaultInjector>(world, spec.faults);
   Rig rig;
   rig.name = world->rig().name;
-  rig.camera = std::make_unique<sim::SimCamera>(world);
-  rig.laser = std::make_unique<sim::SimLaser>(world);
-  rig.filter = std::make_unique<sim::SimFilter>(world);
-  rig.laser_stepper = std::make_unique<sim::SimStepper>(world);
+  rig.camera = std::make_unique<sim::SimCamera>(world, faults);
+  rig.laser = std::make_unique<sim::SimLaser>(world, faults, spec.laser_log);
+  rig.filter = std::make_unique<sim::SimFilter>(world, faults);
+  auto stepper = std::make_unique<sim::SimStepper>(world, faults);
+  rig.check_stepper_home = [stepper = stepper.get()] { stepper->CheckHome(); };
+  rig.laser_stepper = std::move(stepper);
   rig.positioner = std::make_unique<sim::SimPositioner>(world);
   rig.sweep = {world->rig().stepper.first_step, world->rig().stepper.step_count};
+  // A simulated camera that vanished answers again unless a fault keeps it away.
+  rig.reopen_camera = [world, faults]() -> std::unique_ptr<Camera> {
+    faults->BeforeReopenCamera();
+    return std::make_unique<sim::SimCamera>(world, faults);
+  };
   rig.simulation = world;
   return rig;
 }
@@ -52,7 +61,10 @@ Rig MakeCameraRig(const std::string& device) {
 }  // namespace
 
 Rig OpenRig(const std::string& rig_spec, const RigOptions& options) {
-  if (rig_spec == "sim" || rig_spec.rfind("sim:", 0) == 0) return MakeSimRig(sim::SimRigByName(rig_spec), options);
+  if (rig_spec == "sim" || rig_spec.rfind("sim:", 0) == 0) {
+    const sim::SimRigSpec spec = sim::ParseSimRigSpec(rig_spec);
+    return MakeSimRig(sim::SimRigByName(spec.base), options, spec);
+  }
   if (rig_spec.rfind("aravis:", 0) == 0) {
     if (rig_spec.size() == 7) throw core::InputError("--rig aravis:: expected aravis:ID_OR_ADDRESS");
     return MakeCameraRig(rig_spec.substr(7));
@@ -65,6 +77,11 @@ Rig OpenRig(const std::string& rig_spec, const RigOptions& options) {
     return BuildHardwareRig(config, *gpio::MakeLibgpiodProvider(), gpio::SystemClock(), AskOperator);
   }
   return MakeSimRig(sim::ParseSimRig(text, rig_spec), options);
+}
+
+std::string PersistentRigSpec(const std::string& rig_spec) {
+  if (rig_spec == "sim" || rig_spec.rfind("sim:", 0) == 0) return sim::ParseSimRigSpec(rig_spec).base;
+  return rig_spec;
 }
 
 }  // namespace colorscan::hw

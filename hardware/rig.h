@@ -1,6 +1,7 @@
 #pragma once
 // A rig: the devices of one scanner and the sweep they make. OpenRig() builds one from a
-// --rig argument (docs CLI.md): "sim", "sim:ideal" or a rig JSON file.
+// --rig argument (docs CLI.md): "sim", "sim:ideal" or a rig JSON file; a simulated rig may
+// carry injected faults ("sim:faults=...", hardware/sim/sim_faults.h).
 
 #include <chrono>
 #include <functional>
@@ -40,6 +41,10 @@ struct Rig {
   // Opens the camera again after its control was lost (cable re-plugged, camera restarted);
   // empty where that is not possible (simulated rigs). Throws like the first opening.
   std::function<std::unique_ptr<Camera>()> reopen_camera;
+  // Homes the laser stepper again and throws core::RuntimeError naming the steps it missed
+  // since it was last homed (an open-loop stepper cannot tell otherwise); empty where the
+  // stepper has no home switch. The scan calls it after each sweep, before saving the frame.
+  std::function<void()> check_stepper_home;
   // Set for simulated rigs only: the world behind the devices, for ground truth. Processing
   // code never reads it.
   std::shared_ptr<sim::SimWorld> simulation;
@@ -54,5 +59,9 @@ struct RigOptions {
 // other device, and rig files naming real backends (rig_config.h), opened through libgpiod.
 // Throws core::InputError naming the bad argument, file or field.
 Rig OpenRig(const std::string& rig_spec, const RigOptions& options = {});
+
+// The spec a project records: without a simulated rig's one-off options (injected faults, the
+// laser log), so `scan --resume` carries on with the rig and not into the same fault again.
+std::string PersistentRigSpec(const std::string& rig_spec);
 
 }  // namespace colorscan::hw

@@ -45,12 +45,16 @@ Rig BuildHardwareRig(const HardwareRigConfig& config, gpio::LineProvider& lines,
     rig.interlock_closed = [raw] { return raw->InterlockClosed(); };
     rig.laser = std::move(laser);
   }
-  if (config.stepper) rig.laser_stepper = std::make_unique<gpio::GpioStepper>(*config.stepper, lines, clock);
+  if (config.stepper) {
+    auto stepper = std::make_unique<gpio::GpioStepper>(*config.stepper, lines, clock);
+    if (stepper->has_home_switch()) rig.check_stepper_home = [raw = stepper.get()] { raw->CheckHome(); };
+    rig.laser_stepper = std::move(stepper);
+  }
   rig.sweep = config.sweep;
   if (config.filter) {
     const FilterConfig& fc = *config.filter;
     if (fc.mode == FilterConfig::Mode::kActuator)
-      rig.filter = std::make_unique<gpio::ActuatorFilter>(fc.line, fc.settle_ms, lines, clock);
+      rig.filter = std::make_unique<gpio::ActuatorFilter>(fc.line, fc.settle_ms, lines, clock, fc.sensor);
     else
       rig.filter = std::make_unique<gpio::StepperFilter>(std::make_unique<gpio::GpioStepper>(fc.stepper, lines, clock),
                                                          fc.open_step, fc.closed_step);

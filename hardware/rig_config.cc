@@ -85,7 +85,8 @@ gpio::GpioStepperOptions ReadStepper(const JsonFields& f, const std::string& sou
   CheckKnownKeys(f, s, path,
                  {"backend", "step", "dir", "enable", "home", "microstep_lines", "microstep_code", "start_rate_hz",
                   "max_rate_hz", "accel_hz_per_s", "pulse_us", "dir_setup_us", "settle_ms", "min_step", "max_step",
-                  "dir_positive_active", "home_toward", "home_max_steps", "home_backoff_steps", "disable_when_idle",
+                  "dir_positive_active", "home_toward", "home_max_steps", "home_backoff_steps", "home_check_tolerance_steps",
+                  "disable_when_idle",
                   "first_step", "step_count", "steps_per_frame", "comment"});
   gpio::GpioStepperOptions o;
   o.name = path;
@@ -117,6 +118,8 @@ gpio::GpioStepperOptions ReadStepper(const JsonFields& f, const std::string& sou
   }
   o.home_max_steps = IntegerOr(f, s, path, "home_max_steps", o.home_max_steps, 1, 10000000);
   o.home_backoff_steps = IntegerOr(f, s, path, "home_backoff_steps", o.home_backoff_steps, 0, 100000);
+  o.home_check_tolerance_steps =
+      IntegerOr(f, s, path, "home_check_tolerance_steps", o.home_check_tolerance_steps, 0, 100000);
   if (s.contains("disable_when_idle")) o.disable_when_idle = f.Bool(s["disable_when_idle"], path + ".disable_when_idle");
   try {
     o.Validate();
@@ -127,13 +130,15 @@ gpio::GpioStepperOptions ReadStepper(const JsonFields& f, const std::string& sou
 }
 
 FilterConfig ReadFilter(const JsonFields& f, const std::string& source, const Json& s) {
-  CheckKnownKeys(f, s, "filter", {"backend", "mode", "line", "settle_ms", "stepper", "open_step", "closed_step", "comment"});
+  CheckKnownKeys(f, s, "filter", {"backend", "mode", "line", "sensor", "settle_ms", "stepper", "open_step", "closed_step",
+                                   "comment"});
   FilterConfig c;
   const std::string mode = f.String(f.Get(s, "mode", "filter"), "filter.mode");
   if (mode == "actuator") {
     c.mode = FilterConfig::Mode::kActuator;
     c.line = ReadLine(f, f.Get(s, "line", "filter"), "filter.line");
     c.settle_ms = IntegerOr(f, s, "filter", "settle_ms", c.settle_ms, 0, 10000);
+    if (s.contains("sensor")) c.sensor = ReadLine(f, s["sensor"], "filter.sensor");
   } else if (mode == "stepper") {
     c.mode = FilterConfig::Mode::kStepper;
     c.stepper = ReadStepper(f, source, f.Get(s, "stepper", "filter"), "filter.stepper");

@@ -17,6 +17,7 @@ namespace colorscan::hw {
 struct FilterConfig {
   enum class Mode { kActuator, kStepper } mode = Mode::kActuator;
   gpio::LineSpec line;  // actuator: active = closed
+  gpio::LineSpec sensor;  // actuator, optional: an input, active = the filter is closed
   int settle_ms = 300;
   gpio::GpioStepperOptions stepper;  // stepper mode
   int open_step = 0, closed_step = 0;

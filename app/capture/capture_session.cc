@@ -8,6 +8,7 @@
 #include "core/image/bayer.h"
 #include "core/image/image_file.h"
 #include "core/io/atomic_file.h"
+#include "hardware/laser_off_guard.h"
 #include "hardware/safety/laser_watchdog.h"
 
 namespace colorscan::app {
@@ -41,19 +42,9 @@ hw::Picture GrabOnce(hw::Rig& rig, const CaptureOptions& options) {
 
 // Laser on for exactly one grab, off on every way out of it.
 hw::Picture GrabLaserPicture(hw::Rig& rig, const CaptureOptions& options, hw::LaserWatchdog& watchdog) {
-  struct Off {
-    hw::Laser& laser;
-    ~Off() {
-      try {
-        laser.SetOn(false);
-      } catch (...) {
-        // The watchdog retries.
-      }
-    }
-  };
   watchdog.Kick();
   rig.laser->SetOn(true);
-  Off off{*rig.laser};
+  hw::LaserOffGuard off(*rig.laser);
   hw::Picture picture = GrabOnce(rig, options);
   if (watchdog.Tripped()) throw core::RuntimeError("laser watchdog: " + watchdog.Reason() + "; the laser is off");
   return picture;

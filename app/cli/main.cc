@@ -1,4 +1,5 @@
 // colorscan-cli: the command-line face of colorscan (docs CLI.md). Links no Qt.
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -7,6 +8,9 @@
 
 int main(int argc, char** argv) {
   using namespace colorscan;
+  // A file size limit (ulimit -f) must fail the write with a message (EFBIG), as a full disk
+  // does, rather than kill the process with SIGXFSZ halfway through a file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"colorscan-cli: color 3D laser scanning from the command line"};
   app.require_subcommand(1);
   app::cli::Runner run;

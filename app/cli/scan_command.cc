@@ -64,7 +64,7 @@ int RunResume(const ScanArguments& a, core::Progress& progress) {
   return ReportScan(ScanProject(rig, calibration, m.rig, m.calibration_source, options, progress), a.resume);
 }
 
-int RunScan(const ScanArguments& a) {
+int ScanOrResume(const ScanArguments& a) {
   // SIGINT/SIGTERM stop the scan cleanly from the first moment: opening a rig can take
   // seconds, and a signal then must not kill the process (it ends at the first safe point).
   TerminalProgress progress(a.quiet);
@@ -104,16 +104,29 @@ int RunScan(const ScanArguments& a) {
   // The object by absolute path, so `scan --resume` finds it from any folder.
   const std::string object = a.object.empty() ? "" : std::filesystem::absolute(a.object).string();
   options.plan = {a.frames, a.stride, a.seed, object, a.keep_raw};
-  return ReportScan(ScanProject(rig, calibration, a.rig, a.calibration.empty() ? "simulator truth" : a.calibration,
-                                options, progress),
+  return ReportScan(ScanProject(rig, calibration, hw::PersistentRigSpec(a.rig),
+                                a.calibration.empty() ? "simulator truth" : a.calibration, options, progress),
                     a.out);
+}
+
+// A frame that failed (docs/reliability.md): the message names it and what is kept; the
+// operator is told how to carry on.
+int RunScan(const ScanArguments& a) {
+  try {
+    return ScanOrResume(a);
+  } catch (const FrameFailedError& e) {
+    std::cerr << "colorscan-cli: " << e.what()
+              << " (carry on with: colorscan-cli scan --resume " << (a.resume.empty() ? a.out : a.resume) << ")\n";
+    return 1;
+  }
 }
 }  // namespace
 
 void AddScanCommand(CLI::App& app, Runner& run) {
   auto args = std::make_shared<ScanArguments>();
   CLI::App* scan = app.add_subcommand("scan", "Scan frames on a rig into a project folder");
-  scan->add_option("--rig", args->rig, "sim, sim:ideal, or a rig file (.json)")->capture_default_str();
+  scan->add_option("--rig", args->rig, "sim, sim:ideal, or a rig file (.json); sim:faults=... injects faults")
+      ->capture_default_str();
   scan->add_option("--object", args->object, "simulated rigs: a mesh (.ply/.obj) instead of the built-in object");
   scan->add_option("--calibration", args->calibration, "CAL.json (may be left out only for a simulated rig)");
   scan->add_option("--frames", args->frames, "number of frames (the object is turned between them)")

@@ -5,6 +5,7 @@
 // file work without a display and fail with a message and exit status 2 (docs/errors.md:
 // bad usage or bad input), as the command-line tools do.
 
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -13,9 +14,12 @@
 #include <QApplication>
 #include <QFile>
 #include <QFileInfo>
-
-#include "core/common/errors.h"
 #include <QSettings>
+
+#include "app/gui/quit_on_signal.h"
+#include "core/common/errors.h"
+#include "hardware/rig.h"
+#include "ui/rig/rig_controller.h"
 
 #include "ui/io/model_loader.h"
 #include "ui/main_window.h"
@@ -27,8 +31,10 @@ using colorscan::core::InputError;
 
 constexpr int kExitFailure = 1;  // the work could not be done
 constexpr int kExitUsage = 2;    // bad usage or an unreadable input file
+constexpr int kExitSignal = 130; // stopped by SIGTERM or SIGINT, as colorscan-cli
+constexpr int kMaxAlignSeconds = 600;
 
-constexpr const char* kUsage = R"(Usage: colorscan [FILE.ply|FILE.obj|FILE.stl|PROJECT] [--rig RIG]
+constexpr const char* kUsage = R"(Usage: colorscan [FILE.ply|FILE.obj|FILE.stl|PROJECT] [--rig RIG] [--align SECONDS --confirm-laser]
 
 The colorscan workstation: scans on a rig, shows colored point clouds and meshes in a 3D view.
 
@@ -36,6 +42,8 @@ Arguments:
   FILE         a PLY (binary or ASCII), OBJ or STL file, or a project folder, to open at start
   --rig RIG    the rig: sim (the default), sim:ideal, or a rig JSON file; the last one used
                is remembered
+  --align SECONDS  start in the service alignment mode: the laser on for SECONDS (1..600),
+               then off by itself; needs --confirm-laser (eye protection, beam path clear)
   -h, --help   print this help and exit
   --version    print the version and exit
 
@@ -43,15 +51,33 @@ In the 3D view: left drag rotates, Shift + left drag or middle drag pans,
 the wheel or right drag zooms, r fits the camera to the cloud; with Measure (M) on,
 a click picks a point and a second click measures the distance.
 
-Exit status: 0 when the window was closed, 2 on bad usage or an unreadable FILE.
+SIGTERM and SIGINT stop a scan or the alignment mode, turn the laser off, close the rig and quit.
+
+Exit status: 0 when the window was closed, 2 on bad usage or an unreadable FILE,
+130 when stopped by SIGTERM or SIGINT.
 )";
 
 struct Options {
   std::optional<std::string> file;
   std::optional<std::string> rig;
+  std::optional<int> align_seconds;
+  bool confirm_laser = false;
   bool help = false;
   bool version = false;
 };
+
+int ParseAlignSeconds(const std::string& text) {
+  std::size_t used = 0;
+  int seconds = 0;
+  try {
+    seconds = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || seconds < 1 || seconds > kMaxAlignSeconds)
+    throw InputError("--align " + text + ": expected a whole number of seconds from 1 to 600");
+  return seconds;
+}
 
 // Throws InputError on an unknown option or more than one file.
 Options ParseArguments(int argc, char** argv) {
@@ -65,6 +91,11 @@ Options ParseArguments(int argc, char** argv) {
     } else if (arg == "--rig") {
       if (i + 1 >= argc) throw InputError("--rig needs a value (sim, sim:ideal or a rig JSON file)");
       options.rig = argv[++i];
+    } else if (arg == "--align") {
+      if (i + 1 >= argc) throw InputError("--align needs a value (seconds, 1 to 600)");
+      options.align_seconds = ParseAlignSeconds(argv[++i]);
+    } else if (arg == "--confirm-laser") {
+      options.confirm_laser = true;
     } else if (arg.starts_with('-')) {
       throw InputError("unknown option '" + arg + "'");
     } else if (options.file) {
@@ -74,6 +105,8 @@ Options ParseArguments(int argc, char** argv) {
       options.file = arg;
     }
   }
+  if (options.align_seconds && !options.confirm_laser)
+    throw InputError("--align turns the laser on: it needs --confirm-laser (eye protection, beam path clear)");
   return options;
 }
 
@@ -90,14 +123,35 @@ int RunWindow(int argc, char** argv, const Options& options,
   colorscan::ui::MainWindowOptions window_options;
   window_options.rig_spec = options.rig ? QString::fromStdString(*options.rig)
                                         : settings.value(QStringLiteral("rig/spec"), QStringLiteral("sim")).toString();
-  settings.setValue(QStringLiteral("rig/spec"), window_options.rig_spec);
+  // Remembered without one-off options (injected faults, a laser log).
+  settings.setValue(QStringLiteral("rig/spec"), QString::fromStdString(colorscan::hw::PersistentRigSpec(
+                                                    window_options.rig_spec.toStdString())));
 
-  colorscan::ui::MainWindow window(window_options);
-  if (model) {
-    window.ShowModel(*model);
+  int stopped_by = 0;
+  int status = 0;
+  {
+    colorscan::ui::MainWindow window(window_options);
+    if (model) {
+      window.ShowModel(*model);
+    }
+    window.show();
+    if (options.align_seconds) {  // queued after the rig's opening, in the rig's thread
+      QMetaObject::invokeMethod(window.controller(),
+                                [c = window.controller(), s = *options.align_seconds] { c->StartAlignment(s); },
+                                Qt::QueuedConnection);
+    }
+    colorscan::gui::QuitOnSignal quit_on_signal([&](int signal_number) {
+      stopped_by = signal_number;
+      window.close();
+      QApplication::exit(kExitSignal);
+    });
+    status = QApplication::exec();
+  }  // the window ends here: the rig thread stops, the laser goes off, the rig is closed
+  if (stopped_by != 0) {
+    std::cerr << "colorscan: stopped by SIG" << sigabbrev_np(stopped_by) << ": the rig is closed, the laser is off\n";
+    return kExitSignal;
   }
-  window.show();
-  return QApplication::exec();
+  return status;
 }
 
 }  // namespace

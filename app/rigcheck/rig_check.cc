@@ -1,8 +1,10 @@
 #include "app/rigcheck/rig_check.h"
 
 #include <functional>
+#include <optional>
 
 #include "core/common/errors.h"
+#include "hardware/laser_off_guard.h"
 
 namespace colorscan::app {
 namespace {
@@ -35,17 +37,11 @@ DeviceCheck Skipped(const std::string& device, const std::string& why) {
 
 std::vector<DeviceCheck> CheckRig(hw::Rig& rig, const RigCheckOptions& options, core::Progress& progress) {
   std::vector<DeviceCheck> checks;
-  struct Off {
-    hw::Laser* laser;
-    ~Off() {
-      try {
-        if (laser) laser->SetOn(false);
-      } catch (...) {
-        // Reported by the laser check; nothing more to do here.
-      }
-    }
-  } off{rig.laser.get()};
-  if (rig.laser) rig.laser->SetOn(false);
+  std::optional<hw::LaserOffGuard> off;  // on every way out of the check
+  if (rig.laser) {
+    off.emplace(*rig.laser);
+    rig.laser->SetOn(false);
+  }
 
   if (!rig.camera) checks.push_back(Skipped("camera", "the rig has none"));
   else

@@ -10,17 +10,26 @@
 #include "core/common/errors.h"
 #include "core/io/ply.h"
 #include "hardware/laser_off_guard.h"
+#include "hardware/lost_camera.h"
 #include "hardware/safety/laser_watchdog.h"
 #include "hardware/sim/sim_world.h"
 
 namespace colorscan::app {
 namespace {
 
+using hw::LostCamera;
+
 // Reopens a lost camera with the laser off (it is turned back on for a laser picture).
 void Reconnect(hw::Rig& rig, bool laser_picture, hw::LaserWatchdog& watchdog) {
   rig.laser->SetOn(false);
+  const LostCamera lost(*rig.camera);
   rig.camera.reset();  // release the lost one first: one controller per camera
-  rig.camera = rig.reopen_camera();
+  try {
+    rig.camera = rig.reopen_camera();
+  } catch (...) {
+    rig.camera = std::make_unique<LostCamera>(lost);  // never a null camera in the rig
+    throw;
+  }
   watchdog.Kick();
   if (laser_picture) rig.laser->SetOn(true);
 }
@@ -123,6 +132,52 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
   return pipeline.frame();
 }
 
+namespace {
+
+// Scans frame `index` and saves it (raw pictures, points, then the manifest naming them).
+// Returns false when cancelled: nothing of the frame is saved.
+bool ScanAndSaveFrame(hw::Rig& rig, const core::Calibration& calibration, const ScanOptions& options, int index,
+                      ProjectManifest& manifest, core::Progress& progress) {
+  namespace fs = std::filesystem;
+  const std::string& dir = options.project_dir;
+  const auto start = std::chrono::steady_clock::now();
+  rig.positioner->PlaceForFrame(index);
+  bool cancelled = false;
+  FrameScanOptions frame_options = options.frame;
+  std::optional<RawFrameRecorder> raw;  // the raw pictures, for `reprocess`
+  if (manifest.plan.keep_raw) {
+    raw.emplace();
+    frame_options.on_color_picture = [&raw](const hw::Picture& p) { raw->SetColor(p); };
+    frame_options.on_laser_picture = [&raw](int step, const hw::Picture& p) { raw->AddLaser(step, p); };
+  }
+  const core::OrganizedFrame frame = ScanFrame(rig, calibration, frame_options, progress, &cancelled);
+  if (cancelled) return false;
+  // Steps lost during the sweep put every laser plane after them in the wrong place: such a
+  // frame is not saved (the check homes the stepper again for the next one).
+  if (rig.check_stepper_home) rig.check_stepper_home();
+  FrameRecord record;
+  record.index = index;
+  record.file = FrameFileName(index);
+  const core::PointCloud cloud = frame.ToPointCloud();
+  if (raw) {  // before the points: a frame on disk always has its raw pictures
+    record.raw_file = RawFileName(index);
+    fs::create_directories(dir + "/raw");
+    raw->Write(dir + "/" + record.raw_file);
+  }
+  core::WritePly(dir + "/" + record.file, cloud);
+  record.points = cloud.size();
+  record.first_step = rig.sweep.first_step;
+  record.step_count = rig.sweep.step_count;
+  record.color_exposure_us = record.laser_exposure_us = rig.camera->ExposureUs();
+  record.scan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  manifest.frames.push_back(record);
+  WriteManifest(dir, manifest);
+  progress.Report("frames", std::size_t(index + 1), std::size_t(options.frames));
+  return true;
+}
+
+}  // namespace
+
 ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const std::string& rig_name,
                        const std::string& calibration_source, const ScanOptions& options, core::Progress& progress) {
   namespace fs = std::filesystem;
@@ -144,39 +199,15 @@ ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const
   }
 
   for (int index = options.first_frame; index < options.frames; ++index) {
-    const auto start = std::chrono::steady_clock::now();
-    rig.positioner->PlaceForFrame(index);
-    bool cancelled = false;
-    FrameScanOptions frame_options = options.frame;
-    std::optional<RawFrameRecorder> raw;  // the raw pictures, for `reprocess`
-    if (result.manifest.plan.keep_raw) {
-      raw.emplace();
-      frame_options.on_color_picture = [&raw](const hw::Picture& p) { raw->SetColor(p); };
-      frame_options.on_laser_picture = [&raw](int step, const hw::Picture& p) { raw->AddLaser(step, p); };
+    try {
+      if (!ScanAndSaveFrame(rig, calibration, options, index, result.manifest, progress)) {
+        result.cancelled = true;  // the interrupted frame is left out, cleanly
+        break;
+      }
+    } catch (const std::exception& e) {
+      throw FrameFailedError("frame " + std::to_string(index) + " failed: " + e.what() + ". The laser is off; the " +
+                             std::to_string(result.manifest.frames.size()) + " completed frame(s) are kept in " + dir);
     }
-    const core::OrganizedFrame frame = ScanFrame(rig, calibration, frame_options, progress, &cancelled);
-    if (cancelled) {
-      result.cancelled = true;  // the interrupted frame is left out, cleanly
-      break;
-    }
-    FrameRecord record;
-    record.index = index;
-    record.file = FrameFileName(index);
-    const core::PointCloud cloud = frame.ToPointCloud();
-    if (raw) {  // before the points: a frame on disk always has its raw pictures
-      record.raw_file = RawFileName(index);
-      fs::create_directories(dir + "/raw");
-      raw->Write(dir + "/" + record.raw_file);
-    }
-    core::WritePly(dir + "/" + record.file, cloud);
-    record.points = cloud.size();
-    record.first_step = rig.sweep.first_step;
-    record.step_count = rig.sweep.step_count;
-    record.color_exposure_us = record.laser_exposure_us = rig.camera->ExposureUs();
-    record.scan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.manifest.frames.push_back(record);
-    WriteManifest(dir, result.manifest);
-    progress.Report("frames", std::size_t(index + 1), std::size_t(options.frames));
   }
   return result;
 }

@@ -11,6 +11,7 @@
 
 #include "app/project/project.h"
 #include "core/calibration/calibration.h"
+#include "core/common/errors.h"
 #include "core/common/progress.h"
 #include "core/frame/organized_frame.h"
 #include "core/pipeline/frame_pipeline.h"
@@ -59,6 +60,14 @@ struct ScanOptions {
   ScanPlan plan;
 };
 
+// A frame of ScanProject failed (a device fault, a full disk, an error in the pipeline): the
+// message says which frame and why; the laser is off, the frames before it are saved and the
+// project can be resumed (app/project/recovery.h).
+class FrameFailedError : public core::RuntimeError {
+ public:
+  using core::RuntimeError::RuntimeError;
+};
+
 struct ScanResult {
   ProjectManifest manifest;
   bool cancelled = false;
@@ -66,7 +75,8 @@ struct ScanResult {
 
 // Scans `frames` frames into the project folder (which must already exist): the calibration
 // copy, one PLY per frame, the manifest after each frame, and for simulated rigs the ground
-// truth. Throws core::RuntimeError on a device failure; completed frames stay on disk.
+// truth. Throws FrameFailedError when a frame fails; completed frames stay on disk. After each
+// sweep the rig's stepper is homed to check it (rig.check_stepper_home), before saving.
 ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const std::string& rig_name,
                        const std::string& calibration_source, const ScanOptions& options, core::Progress& progress);
 

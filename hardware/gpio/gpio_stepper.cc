@@ -20,6 +20,7 @@ void GpioStepperOptions::Validate() const {
   if (min_step > max_step) fail("min_step", "at most max_step");
   if (home_max_steps < 1) fail("home_max_steps", "at least 1");
   if (home_backoff_steps < 0) fail("home_backoff_steps", "0 or more");
+  if (home_check_tolerance_steps < 0) fail("home_check_tolerance_steps", "0 or more");
   // A pulse must fit in the fastest interval, or the driver sees one long high level.
   if (pulse_us * 2 > 1e6 / ramp.max_rate_hz) fail("max_rate_hz", "low enough that 2 x pulse_us fits in one step");
 }
@@ -79,9 +80,38 @@ void GpioStepper::MoveTo(int step) {
   if (options_.disable_when_idle) Energize(false);
 }
 
-void GpioStepper::Home() {
+void GpioStepper::Home() { HomeCountingSteps(); }
+
+int GpioStepper::HomeCountingSteps() {
   if (!home_) throw core::InputError(options_.name + ": homing needs a home switch (" + options_.name + ".home)");
   if (options_.disable_when_idle) Energize(true);
+  homed_ = false;
+  const int taken = StepsToHomeSwitch();
+  position_ = 0;
+  if (options_.home_backoff_steps > 0) Pulses(options_.home_backoff_steps, options_.home_toward_min);
+  position_ = 0;
+  homed_ = true;
+  clock_->SleepUs(std::int64_t(options_.settle_ms) * 1000);
+  if (options_.disable_when_idle) Energize(false);
+  return taken;
+}
+
+void GpioStepper::CheckHome() {
+  if (!homed_) return Home();
+  // Home lies home_backoff_steps off the switch, on the side away from it.
+  const int expected = options_.home_toward_min ? position_ + options_.home_backoff_steps
+                                                : options_.home_backoff_steps - position_;
+  const int told = position_;
+  const int taken = HomeCountingSteps();
+  if (std::abs(taken - expected) > options_.home_check_tolerance_steps)
+    throw core::RuntimeError(options_.name + ": missed " + std::to_string(std::abs(expected - taken)) +
+                             " step(s): homing from step " + std::to_string(told) + " reached the switch after " +
+                             std::to_string(taken) + " steps, expected " + std::to_string(expected) +
+                             " (check the motor current, the load and " + options_.name +
+                             ".max_rate_hz); it is homed again");
+}
+
+int GpioStepper::StepsToHomeSwitch() {
   const bool positive = !options_.home_toward_min;
   // Slowly, one step at a time at the start rate: a switch must not be overrun.
   RampOptions slow = options_.ramp;
@@ -100,12 +130,7 @@ void GpioStepper::Home() {
     step_->Set(false);
     clock_->SleepUs(interval - options_.pulse_us);
   }
-  position_ = 0;
-  if (options_.home_backoff_steps > 0) Pulses(options_.home_backoff_steps, !positive);
-  position_ = 0;
-  homed_ = true;
-  clock_->SleepUs(std::int64_t(options_.settle_ms) * 1000);
-  if (options_.disable_when_idle) Energize(false);
+  return taken;
 }
 
 }  // namespace colorscan::hw::gpio

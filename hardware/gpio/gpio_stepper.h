@@ -28,6 +28,7 @@ struct GpioStepperOptions {
   bool home_toward_min = true;          // homing moves toward smaller steps
   int home_max_steps = 20000;           // give up homing after this many steps
   int home_backoff_steps = 0;           // steps off the switch after it closes; that point is home
+  int home_check_tolerance_steps = 2;   // CheckHome: the switch's repeatability
   bool disable_when_idle = false;       // de-energize between moves (the position may then drift)
 
   void Validate() const;  // names the bad field
@@ -46,11 +47,17 @@ class GpioStepper final : public Stepper {
   // Moves toward the switch until it closes (core::RuntimeError after home_max_steps), backs
   // off, and calls that position 0.
   void Home();
+  // Homes again, counting the steps to the switch: an open-loop motor that lost steps since it
+  // was homed reaches the switch early (or late). More than home_check_tolerance_steps off is
+  // a core::RuntimeError naming the steps missed; the stepper is homed again either way.
+  void CheckHome();
   bool homed() const { return homed_; }
   bool has_home_switch() const { return home_ != nullptr; }
 
  private:
   void Pulses(int count, bool positive);
+  int StepsToHomeSwitch();  // walks onto the switch; returns the steps taken
+  int HomeCountingSteps();  // Home(); returns the steps it took to reach the switch
   void Energize(bool on);
 
   GpioStepperOptions options_;

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "core/common/errors.h"
+#include "hardware/laser_off_guard.h"
 
 namespace colorscan::hw {
 
@@ -15,16 +16,7 @@ void AlignmentOptions::Validate() const {
 
 AlignmentEnd RunAlignmentMode(Laser& laser, const AlignmentOptions& options, core::Progress& progress) {
   options.Validate();
-  struct Off {
-    Laser& laser;
-    ~Off() {
-      try {
-        laser.SetOn(false);
-      } catch (...) {
-        // The watchdog, if any, retries.
-      }
-    }
-  } off{laser};
+  const LaserOffGuard off(laser);
   const auto start = std::chrono::steady_clock::now();
   const auto end = start + options.duration;
   laser.SetOn(true);

@@ -1,16 +1,20 @@
 #pragma once
-// The simulated rig's devices: thin adapters from the device interfaces to SimWorld's state.
+// The simulated rig's devices: thin adapters from the device interfaces to SimWorld's state,
+// each asking the rig's FaultInjector (sim_faults.h) first, so injected faults reach the scan
+// exactly as a real device's would.
 
 #include <memory>
+#include <string>
 
 #include "hardware/devices.h"
+#include "hardware/sim/sim_faults.h"
 #include "hardware/sim/sim_world.h"
 
 namespace colorscan::hw::sim {
 
 class SimCamera final : public Camera {
  public:
-  explicit SimCamera(std::shared_ptr<SimWorld> world);
+  SimCamera(std::shared_ptr<SimWorld> world, std::shared_ptr<FaultInjector> faults);
   std::string Id() const override { return "sim:" + world_->rig().name; }
   int WidthPx() const override { return world_->rig().camera.width_px; }
   int HeightPx() const override { return world_->rig().camera.height_px; }
@@ -20,38 +24,56 @@ class SimCamera final : public Camera {
 
  private:
   std::shared_ptr<SimWorld> world_;
+  std::shared_ptr<FaultInjector> faults_;
   double exposure_us_;
   std::uint64_t next_frame_id_ = 0;
 };
 
 class SimLaser final : public Laser {
  public:
-  explicit SimLaser(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
-  void SetOn(bool on) override { world_->SetLaserOn(on); }
+  // `log_path` non-empty: every switch is appended to that file ("on" / "off" lines).
+  SimLaser(std::shared_ptr<SimWorld> world, std::shared_ptr<FaultInjector> faults, std::string log_path);
+  void SetOn(bool on) override;
   bool IsOn() const override { return world_->laser_on(); }
 
  private:
   std::shared_ptr<SimWorld> world_;
+  std::shared_ptr<FaultInjector> faults_;
+  std::string log_path_;
 };
 
 class SimFilter final : public Filter {
  public:
-  explicit SimFilter(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
-  void MoveTo(Position position) override { world_->SetFilterClosed(position == Position::kClosed); }
+  SimFilter(std::shared_ptr<SimWorld> world, std::shared_ptr<FaultInjector> faults)
+      : world_(std::move(world)), faults_(std::move(faults)) {}
+  void MoveTo(Position position) override {
+    faults_->BeforeFilterMove(position);
+    world_->SetFilterClosed(position == Position::kClosed);
+  }
   Position CurrentPosition() const override { return world_->filter_closed() ? Position::kClosed : Position::kOpen; }
 
  private:
   std::shared_ptr<SimWorld> world_;
+  std::shared_ptr<FaultInjector> faults_;
 };
 
+// The world holds the step the motor reached; the stepper reports the step it was told (as a
+// real open-loop driver does), so missed steps show only when it is homed (CheckHome).
 class SimStepper final : public Stepper {
  public:
-  explicit SimStepper(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
-  void MoveTo(int step) override { world_->SetLaserStep(step); }
-  int CurrentStep() const override { return world_->laser_step(); }
+  SimStepper(std::shared_ptr<SimWorld> world, std::shared_ptr<FaultInjector> faults)
+      : world_(std::move(world)), faults_(std::move(faults)), commanded_(world_->laser_step()) {}
+  void MoveTo(int step) override {
+    world_->SetLaserStep(faults_->StepReached(step));
+    commanded_ = step;
+  }
+  int CurrentStep() const override { return commanded_; }
+  void CheckHome() { faults_->CheckHome(commanded_); }
 
  private:
   std::shared_ptr<SimWorld> world_;
+  std::shared_ptr<FaultInjector> faults_;
+  int commanded_;
 };
 
 class SimPositioner final : public ObjectPositioner {

@@ -45,3 +45,12 @@ target_link_libraries(test_merge_end_to_end PRIVATE nlohmann_json::nlohmann_json
 colorscan_test(test_merge_cli SOURCES test_merge_cli.cc LIBS colorscan_core LABELS cli)
 target_compile_definitions(test_merge_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_merge_cli colorscan-cli)
+
+# Every injected fault in a two-frame scan: clean failure or recovery, then resume
+# (docs/reliability.md); and the same through colorscan-cli, with a full disk (RLIMIT_FSIZE).
+colorscan_test(test_scan_faults SOURCES test_scan_faults.cc LIBS colorscan_app LABELS app)
+colorscan_test(test_cli_faults SOURCES test_cli_faults.cc LIBS colorscan_app LABELS cli)
+target_compile_definitions(test_cli_faults PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_cli_faults colorscan-cli)
+# The laser's ways out of capture and rig check, normal and faulty (docs/reliability.md).
+colorscan_test(test_laser_exits SOURCES test_laser_exits.cc LIBS colorscan_app LABELS app)

@@ -26,3 +26,6 @@ colorscan_test(test_aravis_camera SOURCES test_aravis_camera.cc LIBS colorscan_h
 target_compile_definitions(test_aravis_camera PRIVATE COLORSCAN_FAKE_CAMERA="$<TARGET_FILE:colorscan-fake-camera>")
 add_dependencies(test_aravis_camera colorscan-fake-camera)
 set_tests_properties(test_aravis_camera PROPERTIES RESOURCE_LOCK gige_vision_port_3956 TIMEOUT 180)
+
+# Faults injected into the simulated rig and at the GPIO line seam (docs/reliability.md).
+colorscan_test(test_device_faults SOURCES test_sim_faults.cc test_gpio_faults.cc LIBS colorscan_app LABELS hardware)

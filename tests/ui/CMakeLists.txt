@@ -39,3 +39,13 @@ set_tests_properties(test_ui.dpr2 PROPERTIES ENVIRONMENT "QT_SCALE_FACTOR=2")
 # same one: tests that start an X server share the "xvfb" lock (ctest -j runs them in turn).
 add_test(NAME test_ui_rig COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_rig>)
 set_tests_properties(test_ui test_ui.dpr2 test_ui_rig PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb)
+
+# colorscan as its own process: SIGTERM and SIGINT in the alignment mode turn the laser off
+# and quit (docs/reliability.md). Plain GoogleTest: the GUI under test is the child process.
+add_executable(test_gui_signals test_gui_signals.cc)
+target_link_libraries(test_gui_signals PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_gui_signals PRIVATE COLORSCAN_GUI="$<TARGET_FILE:colorscan>")
+add_dependencies(test_gui_signals colorscan)
+colorscan_warnings(test_gui_signals)
+add_test(NAME test_gui_signals COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_gui_signals>)
+set_tests_properties(test_gui_signals PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK xvfb)
