@@ -126,7 +126,7 @@ INSTANTIATE_TEST_SUITE_P(
                       FaultCase{"FilterStuck", "filter_stuck@1", true, "filter: did not reach the closed position"},
                       FaultCase{"GpioError", "gpio_error@1/100", true, "laser.enable: setting the GPIO line failed"},
                       FaultCase{"PipelineError", "pipeline_error@1/100", true, "laser picture of 640x512"}),
-    [](const ::testing::TestParamInfo<FaultCase>& info) { return std::string(info.param.name); });
+    [](const ::testing::TestParamInfo<FaultCase>& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace colorscan::app

@@ -111,9 +111,7 @@ TEST_P(GuiSignals, TheSignalInTheAlignmentModeTurnsTheLaserOffAndQuits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(TermAndInt, GuiSignals, ::testing::Values(SIGTERM, SIGINT),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           return std::string(sigabbrev_np(info.param));
-                         });
+                         [](const ::testing::TestParamInfo<int>& p) { return std::string(sigabbrev_np(p.param)); });
 
 TEST(GuiArguments, AlignWithoutConfirmationIsRefusedBeforeAnyWindow) {
   const std::string command = std::string(COLORSCAN_GUI) + " --align 10 > /dev/null 2>&1";

@@ -301,7 +301,7 @@ void RigController::Scan(const ScanRequest& request) {
     options.frames = request.frames;
     options.project_dir = Local(request.project_dir);
     options.frame.step_stride = request.step_stride;
-    cancelled = app::ScanProject(*rig_, calibration_, Local(state_.name), "simulator truth",
+    cancelled = app::ScanProject(*rig_, calibration_, hw::PersistentRigSpec(Local(state_.name)), "simulator truth",
                                  options, progress).cancelled;
   } catch (const std::exception& error) {
     emit failed(tr("Scan"), QString::fromStdString(error.what()));
