@@ -13,30 +13,16 @@
 #include "hardware/gpio/gpio_stepper.h"
 #include "hardware/gpio/libgpiod_lines.h"
 #include "hardware/gpio/stepper_ramp.h"
+#include "tests/hardware/gpio_test_devices.h"
 #include "tests/hardware/recording_lines.h"
 
 namespace colorscan::hw::gpio {
 namespace {
 
+using testing::Line;
 using testing::RecordingLines;
+using testing::StepperOptions;
 using testing::VirtualClock;
-
-LineSpec Line(int offset) { return {"gpiochip0", offset, false, ""}; }
-
-GpioStepperOptions StepperOptions() {
-  GpioStepperOptions o;
-  o.name = "stepper";
-  o.step = Line(23);
-  o.dir = Line(24);
-  o.enable = Line(25);
-  o.ramp = {400, 4000, 16000};
-  o.pulse_us = 5;
-  o.dir_setup_us = 5;
-  o.settle_ms = 20;
-  o.min_step = 0;
-  o.max_step = 800;
-  return o;
-}
 
 TEST(StepperRamp, AcceleratesAtTheConfiguredRateCruisesAndMirrorsOnTheWayDown) {
   const RampOptions ramp{400, 4000, 16000};

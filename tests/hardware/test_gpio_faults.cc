@@ -13,26 +13,20 @@
 #include "hardware/gpio/gpio_stepper.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
+#include "tests/hardware/gpio_test_devices.h"
 #include "tests/hardware/recording_lines.h"
 
 namespace colorscan::hw::gpio {
 namespace {
 
+using testing::Line;
 using testing::LineEvent;
 using testing::RecordingLines;
 using testing::VirtualClock;
 
-LineSpec Line(int offset) { return {"gpiochip0", offset, false, ""}; }
-
 GpioStepperOptions HomingStepper() {
-  GpioStepperOptions o;
-  o.name = "stepper";
-  o.step = Line(23);
-  o.dir = Line(24);
+  GpioStepperOptions o = testing::StepperOptions();
   o.home = Line(22);
-  o.ramp = {400, 4000, 16000};
-  o.settle_ms = 20;
-  o.max_step = 800;
   o.home_backoff_steps = 8;
   o.home_check_tolerance_steps = 1;
   return o;
