@@ -13,7 +13,7 @@ hw::Picture CaptureTargetPicture(hw::Rig& rig, std::chrono::milliseconds timeout
 }
 
 std::vector<core::TargetLaserPoints> SweepOverTarget(hw::Rig& rig, const core::Calibration& camera,
-                                                     const core::TwoPlaneTarget& target,
+                                                     const core::TwoPlaneTarget& target, const TargetPose& pose,
                                                      const LaserSweepOptions& options, core::Progress& progress,
                                                      bool* cancelled) {
   hw::LaserOffGuard off(*rig.laser);
@@ -37,7 +37,8 @@ std::vector<core::TargetLaserPoints> SweepOverTarget(hw::Rig& rig, const core::C
       picture = rig.camera->Grab(options.grab_timeout);
     }
     const auto samples = core::ExtractTargetLaserLine(picture.image, picture.format, options.line);
-    steps.push_back(core::LaserPointsOnTarget(camera, target, step, samples, options.planes));
+    steps.push_back(core::LaserPointsOnTarget(camera, pose.world_from_target, target, step, samples, options.planes));
+    steps.back().placement = pose.placement;
     progress.Report("laser sweep over the target", std::size_t(i + 1), std::size_t(total));
   }
   rig.filter->MoveTo(hw::Filter::Position::kOpen);

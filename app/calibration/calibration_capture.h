@@ -23,11 +23,17 @@ struct LaserSweepOptions {
   std::chrono::milliseconds grab_timeout{2000};
 };
 
-// Sweeps the laser over the target (which stands where the world frame is, the camera
-// calibration's reference view) and returns each step's laser points on the target planes.
-// Stops early (with what it has, *cancelled set) when cancellation is requested.
+// The target's place in the world: where it stands now, and which placement of the laser sweep.
+struct TargetPose {
+  Eigen::Isometry3d world_from_target = Eigen::Isometry3d::Identity();
+  int placement = 0;
+};
+
+// Sweeps the laser over the target (standing at `pose`, measured from its pits) and returns
+// each step's laser points on the target planes, in world coordinates. Stops early (with what
+// it has, *cancelled set) when cancellation is requested.
 std::vector<core::TargetLaserPoints> SweepOverTarget(hw::Rig& rig, const core::Calibration& camera,
-                                                     const core::TwoPlaneTarget& target,
+                                                     const core::TwoPlaneTarget& target, const TargetPose& pose,
                                                      const LaserSweepOptions& options, core::Progress& progress,
                                                      bool* cancelled);
 

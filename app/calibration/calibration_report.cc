@@ -45,11 +45,12 @@ std::string LaserCalibrationReport(const core::LaserPlaneCalibrationResult& r) {
         << Format(", %.2f) mm", m.axis_point_mm.z()) << ", " << Format("%.6f deg per step", m.step_deg) << ", RMS "
         << Format("%.4f mm", r.rotating_rms_mm) << "\n";
   }
-  out << "  steps whose line crosses both target planes (plane a b c d, TLS residual, points on A/B):\n";
+  out << "  steps with a plane of their own (plane a b c d, TLS residual, points on A/B, plate lines used):\n";
   for (const auto& p : r.per_step)
     out << "    step " << p.step << ": " << Format("%.6f %.6f", p.plane[0], p.plane[1])
         << Format(" %.6f %.4f mm", p.plane[2], p.plane[3]) << ", RMS " << Format("%.4f mm", p.rms_mm) << ", "
-        << p.points_a << "/" << p.points_b << "\n";
+        << p.points_a << "/" << p.points_b << ", " << p.lines << " lines" << (p.crosses_both ? ", crosses both" : "")
+        << "\n";
   return out.str();
 }
 

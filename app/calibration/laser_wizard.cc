@@ -1,6 +1,8 @@
 #include "app/calibration/laser_wizard.h"
 
+#include "app/calibration/camera_wizard.h"
 #include "core/calibration/calibration_file.h"
+#include "core/calibration/camera_calibration.h"
 #include "core/common/errors.h"
 
 namespace colorscan::app {
@@ -33,11 +35,28 @@ void LaserWizard::Expect(LaserWizardState state, const char* action) const {
                            ToString(state) + "' (the wizard is at '" + ToString(state_) + "')");
 }
 
+TargetPose LaserWizard::MeasurePlacement() {
+  const hw::Picture picture = CaptureTargetPicture(rig_, options_.sweep.grab_timeout);
+  const core::PitDetection detection =
+      core::DetectTwoPlaneTarget(picture.image, picture.format, options_.target, options_.detection);
+  const std::string name = "placement " + std::to_string(placements_.size() + 1);
+  if (!detection.accepted) throw core::RuntimeError("laser wizard: " + name + ": " + detection.reason);
+  const Eigen::Isometry3d camera_from_target =
+      core::EstimateTargetPose(calibration_.camera, ToCalibrationView(name, detection, options_.target));
+  TargetPose pose;
+  pose.world_from_target = calibration_.camera_from_world.inverse() * camera_from_target;
+  pose.placement = int(placements_.size());
+  return pose;
+}
+
 bool LaserWizard::Sweep(core::Progress& progress) {
-  Expect(LaserWizardState::kReadyToSweep, "Sweep()");
+  if (state_ != LaserWizardState::kSwept) Expect(LaserWizardState::kReadyToSweep, "Sweep()");
+  const TargetPose pose = MeasurePlacement();
   bool cancelled = false;
-  sweep_ = SweepOverTarget(rig_, calibration_, options_.target, options_.sweep, progress, &cancelled);
+  auto steps = SweepOverTarget(rig_, calibration_, options_.target, pose, options_.sweep, progress, &cancelled);
   if (cancelled) return false;
+  sweep_.insert(sweep_.end(), steps.begin(), steps.end());
+  placements_.push_back(pose);
   state_ = LaserWizardState::kSwept;
   return true;
 }
@@ -52,6 +71,7 @@ const core::LaserPlaneCalibrationResult& LaserWizard::Fit() {
 void LaserWizard::Resweep() {
   Expect(LaserWizardState::kReviewFit, "Resweep()");
   sweep_.clear();
+  placements_.clear();
   state_ = LaserWizardState::kReadyToSweep;
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 // The laser plane calibration wizard's engine (no Qt):
 //
-//   kReadyToSweep --Sweep()--> kSwept --Fit()--> kReviewFit --Save()--> kSaved
+//   kReadyToSweep --Sweep()--> kSwept --Sweep()--> kSwept   (the target moved: one more placement)
+//   kSwept --Fit()--> kReviewFit --Save()--> kSaved
 //   kReviewFit --Resweep()--> kReadyToSweep
 //
-// The camera must be calibrated already, with the target still where its reference view saw
-// it (the world frame). The review shows each crossing step's plane and residual and which
-// model (per-step or rotating) predicts held-out steps better.
+// The camera must be calibrated already. Each Sweep() first takes a picture of the target
+// (laser off) and measures its pose from the pits, so the engineer may put the target
+// anywhere in view between sweeps: a step's lines from several placements fix its plane even
+// where its line crosses only one plate at each placement. The review shows each step's plane
+// and residual and which model (per-step or rotating) predicts held-out steps better.
 
 #include <string>
 #include <vector>
@@ -14,6 +17,7 @@
 #include "app/calibration/calibration_capture.h"
 #include "core/calibration/calibration.h"
 #include "core/calibration/laser_plane_calibration.h"
+#include "core/calibration/pit_detection.h"
 #include "core/calibration/two_plane_target.h"
 #include "core/common/progress.h"
 #include "hardware/rig.h"
@@ -25,6 +29,7 @@ const char* ToString(LaserWizardState state);
 
 struct LaserWizardOptions {
   core::TwoPlaneTarget target;
+  core::PitDetectionOptions detection;
   LaserSweepOptions sweep;
 };
 
@@ -34,7 +39,9 @@ class LaserWizard {
   LaserWizard(hw::Rig& rig, core::Calibration calibration, LaserWizardOptions options);
 
   LaserWizardState state() const { return state_; }
-  // kReadyToSweep -> kSwept (or stays when cancelled; returns false then).
+  // kReadyToSweep or kSwept -> kSwept: one more placement (or stays when cancelled; returns
+  // false then, that placement's steps dropped). Throws RuntimeError naming the reason when
+  // the target's pits are not detected (move it, then sweep again).
   bool Sweep(core::Progress& progress);
   // kSwept -> kReviewFit. Throws RuntimeError when too few steps crossed both target planes.
   const core::LaserPlaneCalibrationResult& Fit();
@@ -43,16 +50,19 @@ class LaserWizard {
   core::Calibration Save(const std::string& path);
 
   const std::vector<core::TargetLaserPoints>& sweep() const { return sweep_; }
+  const std::vector<TargetPose>& placements() const { return placements_; }  // as measured
   const core::LaserPlaneCalibrationResult& result() const { return result_; }
 
  private:
   void Expect(LaserWizardState state, const char* action) const;
+  TargetPose MeasurePlacement();  // a target picture, its pits, the target's pose
 
   hw::Rig& rig_;
   core::Calibration calibration_;
   LaserWizardOptions options_;
   LaserWizardState state_ = LaserWizardState::kReadyToSweep;
   std::vector<core::TargetLaserPoints> sweep_;
+  std::vector<TargetPose> placements_;
   core::LaserPlaneCalibrationResult result_;
 };
 

@@ -53,14 +53,16 @@ bool CalibrateLaserOnSim(hw::Rig& rig, const SimCalibrationOptions& options, cor
                          core::Calibration* calibration, core::LaserPlaneCalibrationResult* result) {
   hw::sim::SimWorld& world = World(rig);
   TargetAway away(world);
-  hw::sim::TargetPlacement home;
-  home.target = options.target;
-  world.ShowTarget(home);
   LaserWizardOptions wizard_options;
   wizard_options.target = options.target;
   wizard_options.sweep.step_stride = options.laser_step_stride;
   LaserWizard wizard(rig, *calibration, wizard_options);
-  if (!wizard.Sweep(progress)) return false;
+  // The engineer's view of where the camera looks; the calibration measures each placement.
+  for (const auto& placement :
+       SimLaserPlacements(options.target, world.true_calibration().camera_from_world, options.laser_placements)) {
+    world.ShowTarget(placement);
+    if (!wizard.Sweep(progress)) return false;
+  }
   *result = wizard.Fit();
   *calibration = wizard.Save("");
   return true;

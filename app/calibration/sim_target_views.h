@@ -18,6 +18,11 @@ namespace colorscan::app {
 std::vector<hw::sim::TargetPlacement> SimCameraViewPlacements(const core::TwoPlaneTarget& target,
                                                                const Eigen::Isometry3d& camera_from_world, int count);
 
+// `count` placements (1..5) for the laser sweeps, the first at the home place: turned, tilted
+// and moved so that the lines of nearly every step lie on the plates far apart.
+std::vector<hw::sim::TargetPlacement> SimLaserPlacements(const core::TwoPlaneTarget& target,
+                                                          const Eigen::Isometry3d& camera_from_world, int count);
+
 // A placement that leaves part of the target out of the picture (for the retake path).
 hw::sim::TargetPlacement SimPartlyOutOfView(const core::TwoPlaneTarget& target);
 

@@ -25,6 +25,7 @@ struct CalibrateArguments {
   std::string out;
   int views = 9;
   int stride = 1;
+  int placements = 3;
   unsigned seed = 1;
   bool quiet = false;
 };
@@ -115,6 +116,7 @@ int RunLaser(const CalibrateArguments& a) {
   SimCalibrationOptions options;
   options.target = target;
   options.laser_step_stride = a.stride;
+  options.laser_placements = a.placements;
   TerminalProgress progress(a.quiet);
   CancelOnSignal cancel_on_signal(progress);
   core::LaserPlaneCalibrationResult result;
@@ -149,6 +151,9 @@ void AddCalibrateCommand(CLI::App& app, Runner& run) {
   laser->add_option("--calibration", args->calibration, "CAL.json with the camera calibration")->required();
   laser->add_option("--target", args->target, "drone, or a two-plane target JSON")->capture_default_str();
   laser->add_option("--stride", args->stride, "use every Nth laser step (1 = all)")->check(CLI::Range(1, 64))->capture_default_str();
+  laser->add_option("--placements", args->placements, "simulated rigs: target placements swept")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
   laser->add_option("--seed", args->seed, "simulated rigs: noise")->capture_default_str();
   laser->add_option("--out", args->out, "CAL.json to write (may be the --calibration file)")->required();
   laser->add_flag("--quiet", args->quiet, "no progress bar");

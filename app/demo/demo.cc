@@ -28,8 +28,8 @@ nlohmann::json AccuracyJson(const core::SurfaceAccuracy& a) {
 }
 
 // The service engineer's step before the scan: both calibration wizards on the simulated rig
-// (9 target placements for the camera, the laser swept over the target; every other step when
-// quick). The figures go into the report.
+// (9 target placements for the camera, the laser swept over the target at 3 placements; every
+// other step when quick). The figures go into the report.
 core::Calibration CalibrateBeforeScan(hw::Rig& rig, bool quick, core::Progress& progress, nlohmann::json* report) {
   SimCalibrationOptions options;
   options.target = core::TwoPlaneTargetByName("drone");
@@ -40,7 +40,8 @@ core::Calibration CalibrateBeforeScan(hw::Rig& rig, bool quick, core::Progress& 
   if (!CalibrateLaserOnSim(rig, options, progress, &calibration, &laser)) return calibration;  // cancelled: the scan stops at once
   (*report)["calibration_figures"] = {{"camera_rms_px", camera.rms_px}, {"camera_views", camera.views.size()},
                                       {"laser_model", laser.chosen}, {"laser_rms_mm", calibration.laser.rms_mm},
-                                      {"laser_steps_crossing_both_planes", laser.per_step.size()}};
+                                      {"laser_placements", options.laser_placements},
+                                      {"laser_steps_with_own_plane", laser.per_step.size()}};
   return calibration;
 }
 

@@ -264,4 +264,25 @@ CameraCalibrationResult CalibrateCamera(const std::vector<CalibrationView>& view
   return result;
 }
 
+Eigen::Isometry3d EstimateTargetPose(const CameraIntrinsics& camera, const CalibrationView& view) {
+  if (view.x_in_target_mm.size() < 6 || view.pixels.size() != view.x_in_target_mm.size())
+    throw InputError("target pose: " + view.name + " has " + std::to_string(view.pixels.size()) +
+                     " point(s); at least 6 are needed");
+  Refined r;
+  r.k = (cv::Mat_<double>(3, 3) << camera.fx_px, 0, camera.cx_px, 0, camera.fy_px, camera.cy_px, 0, 0, 1);
+  r.dist = cv::Mat(5, 1, CV_64F);
+  for (int i = 0; i < 5; ++i) r.dist.at<double>(i) = camera.distortion[i];
+  std::vector<std::vector<Eigen::Vector2d>> pixels{view.pixels};
+  r.rvecs.assign(1, cv::Mat()), r.tvecs.assign(1, cv::Mat());
+  // As in the calibration: the pose, then the circles' bias for that pose removed, again.
+  for (int round = 0; round < 4; ++round) {
+    const OpenCvViews v = ToOpenCv({view}, pixels);
+    if (!cv::solvePnP(v.objects[0], v.images[0], r.k, r.dist, r.rvecs[0], r.tvecs[0], round > 0, cv::SOLVEPNP_ITERATIVE))
+      throw RuntimeError("target pose: " + view.name + ": the pose could not be found");
+    if (view.circle_radius_mm <= 0) break;
+    pixels = RemoveCircleBias({view}, r);
+  }
+  return PoseFromRodrigues(r.rvecs[0], r.tvecs[0]);
+}
+
 }  // namespace colorscan::core

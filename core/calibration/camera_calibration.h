@@ -78,4 +78,9 @@ double ImageCoverage(const std::vector<CalibrationView>& views, const CameraCali
 // RuntimeError when the refinement fails.
 CameraCalibrationResult CalibrateCamera(const std::vector<CalibrationView>& views, const CameraCalibrationOptions& options);
 
+// The pose of a target in one view for a calibrated camera (OpenCV's iterative PnP, with the
+// circles' perspective bias removed as in the calibration): how the laser wizard learns where
+// the engineer put the target. Throws InputError for fewer than 6 points.
+Eigen::Isometry3d EstimateTargetPose(const CameraIntrinsics& camera, const CalibrationView& view);
+
 }  // namespace colorscan::core

@@ -50,21 +50,59 @@ std::vector<Eigen::Vector3d> Within(const std::vector<Eigen::Vector3d>& points, 
   return kept;
 }
 
-// The plane of a crossing step, fitted twice: the second time without the points the first
-// fit found far off (a reflection, a pit's floor).
-std::optional<StepPlane> FitStep(const TargetLaserPoints& s, const LaserPlaneCalibrationOptions& o) {
-  if (int(s.on_a_mm.size()) < o.min_points_per_plane || int(s.on_b_mm.size()) < o.min_points_per_plane) return {};
-  if (Extent(s.on_a_mm) < o.min_span_mm || Extent(s.on_b_mm) < o.min_span_mm) return {};
-  std::vector<Eigen::Vector3d> all = s.on_a_mm;
-  all.insert(all.end(), s.on_b_mm.begin(), s.on_b_mm.end());
+// The lines of one step (one per plate and placement) long enough to count.
+std::vector<const std::vector<Eigen::Vector3d>*> StepLines(const std::vector<const TargetLaserPoints*>& entries,
+                                                           const LaserPlaneCalibrationOptions& o) {
+  std::vector<const std::vector<Eigen::Vector3d>*> lines;
+  for (const TargetLaserPoints* e : entries)
+    for (const auto* line : {&e->on_a_mm, &e->on_b_mm})
+      if (int(line->size()) >= o.min_points_per_plane && Extent(*line) >= o.min_span_mm) lines.push_back(line);
+  return lines;
+}
+
+// RMS spread of the points across their main direction, within their plane: zero for points
+// on one line, which cannot fix a plane.
+double CrossSpread(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : points) centroid += p;
+  centroid /= double(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) scatter += (p - centroid) * (p - centroid).transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(scatter);
+  return std::sqrt(std::max(0.0, svd.singularValues()[1]) / double(points.size()));
+}
+
+// The plane of a step whose lines (over all placements) are not collinear, fitted twice: the
+// second time without the points the first fit found far off (a reflection, a pit's floor).
+std::optional<StepPlane> FitStep(int step, const std::vector<const TargetLaserPoints*>& entries,
+                                 const LaserPlaneCalibrationOptions& o) {
+  const auto lines = StepLines(entries, o);
+  if (lines.size() < 2) return {};
+  std::vector<Eigen::Vector3d> all;
+  for (const auto* line : lines) all.insert(all.end(), line->begin(), line->end());
+  if (CrossSpread(all) < o.min_cross_spread_mm) return {};
   StepPlane fit;
-  fit.step = s.step;
+  fit.step = step;
   fit.plane = FitPlaneTls(all, &fit.rms_mm);
   const std::vector<Eigen::Vector3d> kept = Within(all, fit.plane, o.max_point_residual_mm);
-  if (kept.size() < all.size() && kept.size() >= 3) fit.plane = FitPlaneTls(kept, &fit.rms_mm);
-  fit.points_a = int(Within(s.on_a_mm, fit.plane, o.max_point_residual_mm).size());
-  fit.points_b = int(Within(s.on_b_mm, fit.plane, o.max_point_residual_mm).size());
-  if (fit.points_a < o.min_points_per_plane || fit.points_b < o.min_points_per_plane) return {};
+  if (kept.size() < all.size() && kept.size() >= 3) {
+    if (CrossSpread(kept) < o.min_cross_spread_mm) return {};
+    fit.plane = FitPlaneTls(kept, &fit.rms_mm);
+  }
+  for (const auto* line : lines) {
+    const int n = int(Within(*line, fit.plane, o.max_point_residual_mm).size());
+    if (n < o.min_points_per_plane) continue;
+    ++fit.lines;
+    const bool on_a = std::any_of(entries.begin(), entries.end(), [&](auto* e) { return line == &e->on_a_mm; });
+    (on_a ? fit.points_a : fit.points_b) += n;
+  }
+  if (fit.lines < 2) return {};
+  for (const TargetLaserPoints* e : entries) {
+    const auto counted = [&](const std::vector<Eigen::Vector3d>& line) {
+      return std::find(lines.begin(), lines.end(), &line) != lines.end();
+    };
+    fit.crosses_both = fit.crosses_both || (counted(e->on_a_mm) && counted(e->on_b_mm));
+  }
   return fit;
 }
 
@@ -119,6 +157,7 @@ std::string LaserPlaneCalibrationOptions::Validate() const {
   if (!(pit_margin_mm >= 0)) return "pit_margin_mm: at least 0";
   if (min_points_per_plane < 3) return "min_points_per_plane: at least 3";
   if (!(min_span_mm > 0)) return "min_span_mm: above 0";
+  if (!(min_cross_spread_mm > 0)) return "min_cross_spread_mm: above 0";
   if (!(max_point_residual_mm > 0)) return "max_point_residual_mm: above 0";
   if (holdout_every < 2) return "holdout_every: at least 2";
   return {};
@@ -136,15 +175,17 @@ Eigen::Vector4d FitPlaneTls(const std::vector<Eigen::Vector3d>& points, double* 
   return {normal.x(), normal.y(), normal.z(), -normal.dot(centroid)};
 }
 
-TargetLaserPoints LaserPointsOnTarget(const Calibration& camera, const TwoPlaneTarget& target, int step,
-                                      const std::vector<LineSample>& samples, const LaserPlaneCalibrationOptions& o) {
+TargetLaserPoints LaserPointsOnTarget(const Calibration& camera, const Eigen::Isometry3d& world_from_target,
+                                      const TwoPlaneTarget& target, int step, const std::vector<LineSample>& samples,
+                                      const LaserPlaneCalibrationOptions& o) {
   TargetLaserPoints out;
   out.step = step;
-  const Eigen::Isometry3d world_from_camera = camera.camera_from_world.inverse();
-  const Eigen::Vector3d c = world_from_camera.translation();
+  // The rays in the target's frame, where its plates are y = 0 and x = 0.
+  const Eigen::Isometry3d target_from_camera = world_from_target.inverse() * camera.camera_from_world.inverse();
+  const Eigen::Vector3d c = target_from_camera.translation();
   const double m = o.edge_margin_mm;
   for (const auto& s : samples) {
-    const Eigen::Vector3d dir = world_from_camera.linear() * PixelRay(camera.camera, {s.u_px, double(s.row)});
+    const Eigen::Vector3d dir = target_from_camera.linear() * PixelRay(camera.camera, {s.u_px, double(s.row)});
     // The ray meets plane A (y = 0) and plane B (x = 0); the camera sees the first hit inside a plate.
     double best_t = 1e300;
     int best_plane = -1;
@@ -160,7 +201,7 @@ TargetLaserPoints LaserPointsOnTarget(const Calibration& camera, const TwoPlaneT
     if (best_plane < 0) continue;
     const Eigen::Vector3d x = c + best_t * dir;
     if (NearPit(target, best_plane == 0 ? x.x() : x.y(), x.z(), o.pit_margin_mm)) continue;
-    (best_plane == 0 ? out.on_a_mm : out.on_b_mm).push_back(c + best_t * dir);
+    (best_plane == 0 ? out.on_a_mm : out.on_b_mm).push_back(world_from_target * x);
   }
   return out;
 }
@@ -169,21 +210,20 @@ LaserPlaneCalibrationResult CalibrateLaserPlanes(const std::vector<TargetLaserPo
                                                  const LaserPlaneCalibrationOptions& o) {
   if (const std::string problem = o.Validate(); !problem.empty()) throw InputError("laser calibration options: " + problem);
   LaserPlaneCalibrationResult result;
-  std::map<int, const TargetLaserPoints*> by_step;
-  for (const auto& s : steps) {
-    by_step[s.step] = &s;
-    if (auto fit = FitStep(s, o)) {
+  std::map<int, std::vector<const TargetLaserPoints*>> by_step;
+  for (const auto& s : steps) by_step[s.step].push_back(&s);
+  for (const auto& [step, entries] : by_step) {
+    if (auto fit = FitStep(step, entries, o)) {
       // One orientation for all normals, so that they turn smoothly with the step.
       if (!result.per_step.empty() && fit->plane.head<3>().dot(result.per_step.front().plane.head<3>()) < 0)
         fit->plane = -fit->plane;
       result.per_step.push_back(*fit);
     }
   }
-  std::sort(result.per_step.begin(), result.per_step.end(), [](auto& a, auto& b) { return a.step < b.step; });
   if (result.per_step.size() < 2)
     throw RuntimeError("laser calibration: " + std::to_string(result.per_step.size()) +
-                       " step(s) crossed both target planes; at least 2 are needed (is the target where the sweep "
-                       "crosses its edge?)");
+                       " step(s) have lines that fix a plane; at least 2 are needed (is the target where the sweep "
+                       "crosses its edge? sweep it at more placements)");
 
   // Held-out steps: every Nth crossing step, never the first or last (they need neighbours).
   std::vector<int> held_out;
@@ -201,8 +241,11 @@ LaserPlaneCalibrationResult CalibrateLaserPlanes(const std::vector<TargetLaserPo
       const double w = double(k - before.step) / double(after.step - before.step);
       Eigen::Vector4d interpolated = (1 - w) * before.plane + w * after.plane;
       interpolated /= interpolated.head<3>().norm();
-      std::vector<Eigen::Vector3d> points = by_step[k]->on_a_mm;
-      points.insert(points.end(), by_step[k]->on_b_mm.begin(), by_step[k]->on_b_mm.end());
+      std::vector<Eigen::Vector3d> points;
+      for (const TargetLaserPoints* e : by_step[k]) {
+        points.insert(points.end(), e->on_a_mm.begin(), e->on_a_mm.end());
+        points.insert(points.end(), e->on_b_mm.begin(), e->on_b_mm.end());
+      }
       sq_step += RmsTo(points, interpolated, o.max_point_residual_mm);
       sq_rotating += RmsTo(points, without.PlaneAtStep(k), o.max_point_residual_mm);
     }
@@ -232,7 +275,7 @@ LaserPlaneCalibrationResult CalibrateLaserPlanes(const std::vector<TargetLaserPo
     laser.rms_mm = std::sqrt(sum / result.per_step.size());
   }
   std::ostringstream message;
-  message << result.per_step.size() << " step(s) crossed both planes; rotating model RMS " << result.rotating_rms_mm
+  message << result.per_step.size() << " step(s) with a plane of their own; rotating model RMS " << result.rotating_rms_mm
           << " mm; held-out steps: per-step " << result.holdout_per_step_mm << " mm, rotating "
           << result.holdout_rotating_mm << " mm; using the " << result.chosen << " model";
   result.message = message.str();

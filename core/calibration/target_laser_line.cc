@@ -28,10 +28,20 @@ int ReadRow(const Image8& p, PixelFormat format, int v, std::vector<float>* valu
   return spacing;
 }
 
-float Background(std::vector<float> values) {
-  auto at = values.begin() + std::ptrdiff_t(values.size() / 4);
-  std::nth_element(values.begin(), at, values.end());
-  return *at;
+// The plate's level under the line: the median of the samples 4 to 10 sites either side of
+// the peak. Not the whole row's: the row also holds the dark background beside the target and
+// the other plate, and on a narrow line the peak's neighbours are only a few DN above the
+// plate, so a background off by one DN shifts the centre by a tenth of a pixel, the same way
+// along the whole line (the systematic error plate A showed).
+float LocalBackground(const std::vector<float>& values, int peak) {
+  std::vector<float> around;
+  for (int d = 4; d <= 10; ++d)
+    for (int i : {peak - d, peak + d})
+      if (i >= 0 && i < int(values.size())) around.push_back(values[std::size_t(i)]);
+  if (around.empty()) return 0;
+  auto middle = around.begin() + std::ptrdiff_t(around.size() / 2);
+  std::nth_element(around.begin(), middle, around.end());
+  return *middle;
 }
 
 }  // namespace
@@ -47,7 +57,7 @@ std::vector<LineSample> ExtractTargetLaserLine(const Image8& picture, PixelForma
     const int n = int(values.size());
     const int peak = int(std::max_element(values.begin(), values.end()) - values.begin());
     if (peak < 1 || peak + 1 >= n || values[peak] >= o.saturation_dn) continue;
-    const float background = Background(values);
+    const float background = LocalBackground(values, peak);
     const double a = values[peak - 1] - background, b = values[peak] - background, c = values[peak + 1] - background;
     if (b < o.min_peak_dn || a <= 0.5 || c <= 0.5) continue;
     // Ambiguous: another local maximum, clear of this peak, nearly as strong.

@@ -1,7 +1,8 @@
 // Calibration on the simulated rig, checked against the simulator's ground truth: the drone
 // target's detection, both wizards walked (with a refused view retaken), the camera and laser
 // figures, and the figure that matters: a scan with the measured calibration. One fixture
-// calibrates once (9 camera views; every 2nd laser step, seed 1 of the default rig "sim").
+// calibrates once (9 camera views; every 2nd laser step at 3 target placements, seed 1 of the
+// default rig "sim").
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -186,29 +187,53 @@ TEST_F(CalibrationOnSim, ReportsResidualsUncertaintiesAndCoverage) {
   EXPECT_LT(camera_->linear_rms_px, 0.5);
 }
 
+// The plane's offset from the truth at the target's middle, where the object will stand (mm),
+// and the angle between the normals (degrees).
+struct PlaneError {
+  double normal_deg = 0, offset_mm = 0;
+};
+PlaneError ErrorOf(const Eigen::Vector4d& p, const Eigen::Vector4d& t) {
+  const Eigen::Vector3d middle(45, 45, 45);
+  const double sign = p.head<3>().dot(t.head<3>()) < 0 ? -1 : 1;
+  return {AngleDeg(p.head<3>(), t.head<3>()),
+          std::abs(sign * (p.head<3>().dot(middle) + p[3]) - (t.head<3>().dot(middle) + t[3]))};
+}
+
 TEST_F(CalibrationOnSim, PerStepPlanesMatchTheTruth) {
-  ASSERT_GE(laser_->per_step.size(), 5u);
-  const Eigen::Vector3d middle(45, 45, 45);  // the target's middle, where the object will stand
+  ASSERT_GE(laser_->per_step.size(), 100u);  // 3 placements: most steps get a plane of their own
+  PlaneError crossing, others;
+  int crossing_steps = 0;
   for (const auto& p : laser_->per_step) {
-    const Eigen::Vector4d t = *truth().laser.PlaneAtStep(p.step);
-    const double sign = p.plane.head<3>().dot(t.head<3>()) < 0 ? -1 : 1;
-    const double offset = std::abs(sign * (p.plane.head<3>().dot(middle) + p.plane[3]) - (t.head<3>().dot(middle) + t[3]));
-    // Measured 0.017 deg and 0.016 mm at most (docs/calibration.md); the issue asks 0.005 deg
-    // and 0.01 mm, which this does not reach yet.
-    EXPECT_LT(AngleDeg(p.plane.head<3>(), t.head<3>()), 0.03) << "step " << p.step;
-    EXPECT_LT(offset, 0.03) << "step " << p.step;
+    const PlaneError e = ErrorOf(p.plane, *truth().laser.PlaneAtStep(p.step));
+    PlaneError& worst = p.crosses_both ? crossing : others;
+    crossing_steps += p.crosses_both;
+    worst.normal_deg = std::max(worst.normal_deg, e.normal_deg);
+    worst.offset_mm = std::max(worst.offset_mm, e.offset_mm);
+    // The issue's floor for the steps whose line crosses both plates at one placement (the
+    // paper's steps); lines of several placements lie closer together, so a looser one there.
+    EXPECT_LT(e.normal_deg, p.crosses_both ? 0.005 : 0.03) << "step " << p.step;
+    EXPECT_LT(e.offset_mm, p.crosses_both ? 0.01 : 0.015) << "step " << p.step;
   }
+  EXPECT_GE(crossing_steps, 5);
+  std::cout << laser_->per_step.size() << " per-step planes; " << crossing_steps << " crossing both plates: worst normal "
+            << crossing.normal_deg << " deg, offset " << crossing.offset_mm << " mm; the others: "
+            << others.normal_deg << " deg, " << others.offset_mm << " mm\n";
 }
 
 TEST_F(CalibrationOnSim, RotatingModelServesEveryStepOfTheSweep) {
   ASSERT_TRUE(laser_->laser.rotating.has_value());
-  const Eigen::Vector3d middle(45, 45, 45);
-  for (int step = 0; step < rig_->sweep.step_count; step += 13) {
-    const Eigen::Vector4d t = *truth().laser.PlaneAtStep(step);
-    const Eigen::Vector4d p = *calibration_.laser.PlaneAtStep(step);
-    const double sign = p.head<3>().dot(t.head<3>()) < 0 ? -1 : 1;
-    EXPECT_LT(std::abs(sign * (p.head<3>().dot(middle) + p[3]) - (t.head<3>().dot(middle) + t[3])), 0.05) << step;
+  PlaneError worst;
+  for (int step = 0; step < rig_->sweep.step_count; ++step) {
+    const PlaneError e = ErrorOf(*calibration_.laser.PlaneAtStep(step), *truth().laser.PlaneAtStep(step));
+    worst.normal_deg = std::max(worst.normal_deg, e.normal_deg);
+    worst.offset_mm = std::max(worst.offset_mm, e.offset_mm);
+    // The issue's floor, met by the model over the whole sweep.
+    EXPECT_LT(e.normal_deg, 0.005) << step;
+    EXPECT_LT(e.offset_mm, 0.01) << step;
   }
+  std::cout << "every step (" << laser_->chosen << "): worst normal " << worst.normal_deg << " deg, offset "
+            << worst.offset_mm << " mm; model " << laser_->laser.rotating->step_deg << " deg per step, truth "
+            << truth().laser.rotating->step_deg << "\n";
   EXPECT_TRUE(laser_->chosen == "per-step" || laser_->chosen == "rotating");
   EXPECT_GT(laser_->holdout_per_step_mm, 0);
   EXPECT_GT(laser_->holdout_rotating_mm, 0);
@@ -216,25 +241,20 @@ TEST_F(CalibrationOnSim, RotatingModelServesEveryStepOfTheSweep) {
 
 TEST_F(CalibrationOnSim, LaserIsOffAfterTheSweep) { EXPECT_FALSE(laser_on_after_); }
 
-TEST_F(CalibrationOnSim, ScanWithTheMeasuredCalibrationLiesWithinTheAbsoluteFloor) {
+TEST_F(CalibrationOnSim, ScanWithTheMeasuredCalibrationIsWithinTwentyPercentOfTheTrueOne) {
   const std::string base = (fs::temp_directory_path() / ("colorscan_calscan_" + std::to_string(::getpid()))).string();
   const double measured = ScanSurfaceRmsMm(*rig_, calibration_, base + "_measured");
   const double true_calibration = ScanSurfaceRmsMm(*rig_, truth(), base + "_truth");
   std::cout << "surface RMS: measured calibration " << measured << " mm, true calibration " << true_calibration
             << " mm\n";
   RecordProperty("measured_over_true", std::to_string(measured / true_calibration));
-  // The default rig has none of the extra effects yet, so "sim" and "sim:ideal" coincide.
-  // The issue's second floor, at most 1.2x the scan with the true calibration, is NOT met since
-  // the Gaussian line extractor (issue 4) halved the true-calibration error: measured 0.024 mm
-  // against 0.0125 mm (1.9x). The laser planes' 0.016 mm offset error now dominates
-  // (docs/calibration.md). This test holds the absolute floor only.
+  // The default rig has none of the extra effects on, so "sim" and "sim:ideal" coincide: both
+  // floors of the issue hold on it.
   EXPECT_LT(measured, 0.05);
+  EXPECT_LT(measured, 1.2 * true_calibration);
 }
 
 TEST_F(CalibrationOnSim, LaserWizardWalksItsStepsAndSaves) {
-  hw::sim::TargetPlacement home;
-  home.target = options_.target;
-  rig_->simulation->ShowTarget(home);
   LaserWizardOptions o;
   o.target = options_.target;
   o.sweep.step_stride = 8;  // a quick pass: the figures are checked above
@@ -244,14 +264,40 @@ TEST_F(CalibrationOnSim, LaserWizardWalksItsStepsAndSaves) {
   LaserWizard wizard(*rig_, camera_only, o);
   EXPECT_THROW(wizard.Fit(), core::InputError);  // not swept yet
   core::SilentProgress progress;
-  ASSERT_TRUE(wizard.Sweep(progress));
-  EXPECT_EQ(wizard.state(), LaserWizardState::kSwept);
+  // A placement whose pits cannot all be told apart is refused with the reason, nothing swept.
+  rig_->simulation->ShowTarget(SimPartlyOutOfView(options_.target));
+  try {
+    wizard.Sweep(progress);
+    ADD_FAILURE() << "a target partly out of view was swept";
+  } catch (const core::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("placement 1"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(wizard.state(), LaserWizardState::kReadyToSweep);
   EXPECT_FALSE(rig_->laser->IsOn());
+  const auto placements = SimLaserPlacements(options_.target, truth().camera_from_world, 2);
+  for (const auto& placement : placements) {
+    rig_->simulation->ShowTarget(placement);
+    ASSERT_TRUE(wizard.Sweep(progress));
+    EXPECT_EQ(wizard.state(), LaserWizardState::kSwept);
+    EXPECT_FALSE(rig_->laser->IsOn());
+  }
+  // Each placement's pose is measured from its pits: within 0.02 mm of where the target stands.
+  ASSERT_EQ(wizard.placements().size(), 2u);
+  const Eigen::Vector3d corners[] = {{0, 0, 0}, {100, 0, 90}, {0, 100, 90}};
+  for (std::size_t i = 0; i < 2; ++i)
+    for (const auto& corner : corners)
+      EXPECT_LT((wizard.placements()[i].world_from_target * corner - placements[i].world_from_target * corner).norm(),
+                0.02)
+          << "placement " << i + 1;
   const auto& fit = wizard.Fit();
   EXPECT_EQ(wizard.state(), LaserWizardState::kReviewFit);
   EXPECT_GE(fit.per_step.size(), 2u);
   wizard.Resweep();
-  ASSERT_TRUE(wizard.Sweep(progress));
+  EXPECT_TRUE(wizard.placements().empty());
+  for (const auto& placement : placements) {
+    rig_->simulation->ShowTarget(placement);
+    ASSERT_TRUE(wizard.Sweep(progress));
+  }
   wizard.Fit();
   const std::string path = (fs::temp_directory_path() / ("colorscan_laser_" + std::to_string(::getpid()) + ".json")).string();
   wizard.Save(path);
