@@ -26,3 +26,6 @@ target_sources(colorscan_app PRIVATE merge/merge_accuracy.cc merge/merge_job.cc)
 # The merge's evaluation (app/merge/merge_accuracy.cc) runs its nearest-point queries in parallel.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(colorscan_app PRIVATE OpenMP::OpenMP_CXX)
+# `colorscan-cli support-bundle` (docs/reliability.md).
+target_sources(colorscan_app PRIVATE support/support_bundle.cc)
+set_source_files_properties(support/support_bundle.cc PROPERTIES COMPILE_DEFINITIONS COLORSCAN_VERSION="${PROJECT_VERSION}")

@@ -77,3 +77,11 @@ target_link_libraries(colorscan_core
           tinyobjloader::tinyobjloader OpenMP::OpenMP_CXX)
 target_include_directories(colorscan_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(colorscan_core PRIVATE opencv_calib3d)  # camera calibration (calibration/)
+# The session log (log/, spdlog) and the support bundle's pieces: library versions and the
+# .tar.gz writer (io/tar_gz.cc, zlib). docs/reliability.md. Its own library, so spdlog's and
+# zlib's flags stay out of the engine's compile lines.
+find_package(spdlog REQUIRED)
+find_package(ZLIB REQUIRED)
+colorscan_library(colorscan_log log/session_log.cc log/library_versions.cc io/tar_gz.cc)
+target_link_libraries(colorscan_log PRIVATE spdlog::spdlog ZLIB::ZLIB opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(colorscan_core PUBLIC colorscan_log)

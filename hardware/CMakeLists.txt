@@ -50,3 +50,5 @@ add_executable(colorscan-fake-camera aravis/fake_camera_main.cc)
 target_link_libraries(colorscan-fake-camera PRIVATE colorscan_hardware)
 colorscan_warnings(colorscan-fake-camera)
 install(TARGETS colorscan-fake-camera RUNTIME DESTINATION bin)
+# Every rig's device actions in the session log; the device libraries' versions (support bundle).
+target_sources(colorscan_hardware PRIVATE logging_devices.cc library_versions.cc)

@@ -6,7 +6,9 @@
 
 #include "core/common/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/log/session_log.h"
 #include "hardware/gpio/libgpiod_lines.h"
+#include "hardware/logging_devices.h"
 #include "hardware/rig_config.h"
 #include "hardware/sim/builtin_objects.h"
 #include "hardware/sim/sim_devices.h"
@@ -49,9 +51,7 @@ Rig MakeCameraRig(const std::string& device) {
   return rig;
 }
 
-}  // namespace
-
-Rig OpenRig(const std::string& rig_spec, const RigOptions& options) {
+Rig OpenRigDevices(const std::string& rig_spec, const RigOptions& options) {
   if (rig_spec == "sim" || rig_spec.rfind("sim:", 0) == 0) return MakeSimRig(sim::SimRigByName(rig_spec), options);
   if (rig_spec.rfind("aravis:", 0) == 0) {
     if (rig_spec.size() == 7) throw core::InputError("--rig aravis:: expected aravis:ID_OR_ADDRESS");
@@ -65,6 +65,20 @@ Rig OpenRig(const std::string& rig_spec, const RigOptions& options) {
     return BuildHardwareRig(config, *gpio::MakeLibgpiodProvider(), gpio::SystemClock(), AskOperator);
   }
   return MakeSimRig(sim::ParseSimRig(text, rig_spec), options);
+}
+
+}  // namespace
+
+Rig OpenRig(const std::string& rig_spec, const RigOptions& options) {
+  core::log::Info("opening rig " + rig_spec);
+  try {
+    Rig rig = OpenRigDevices(rig_spec, options);
+    LogRigActions(rig);
+    return rig;
+  } catch (const std::exception& e) {
+    core::log::Error("rig " + rig_spec + " not opened: " + e.what());
+    throw;
+  }
 }
 
 }  // namespace colorscan::hw

@@ -1,7 +1,5 @@
 #include "hardware/rig_config.h"
 
-#include <set>
-
 #include "core/common/errors.h"
 #include "core/io/json_fields.h"
 
@@ -11,23 +9,9 @@ namespace {
 using core::Json;
 using core::JsonFields;
 
-// A field of this version is either known or refused: a typo must not fall back to a default.
-void CheckKnownKeys(const JsonFields& f, const Json& object, const std::string& path,
-                    const std::set<std::string>& known) {
-  if (!object.is_object()) f.Fail(path, "an object");
-  for (const auto& [key, value] : object.items())
-    if (!known.count(key)) f.Fail(JsonFields::Join(path, key), "one of the known fields (this one is unknown)");
-}
-
-int IntegerOr(const JsonFields& f, const Json& s, const std::string& path, const char* key, int fallback, int min,
-              int max) {
-  return s.contains(key) ? f.Integer(s[key], path + "." + key, min, max) : fallback;
-}
-
-double NumberOr(const JsonFields& f, const Json& s, const std::string& path, const char* key, double fallback,
-                double min, double max) {
-  return s.contains(key) ? f.NumberIn(s[key], path + "." + key, min, max) : fallback;
-}
+using core::CheckKnownKeys;
+using core::IntegerOr;
+using core::NumberOr;
 
 std::string Backend(const JsonFields& f, const Json& s, const std::string& path) {
   if (!s.is_object()) f.Fail(path, "an object");

@@ -16,6 +16,8 @@ packages=(
   libaravis-dev aravis-tools-cli libusb-1.0-0-dev libgpiod-dev gpiod
   # small libraries: JSON files, command line, logging, k-d trees
   nlohmann-json3-dev libcli11-dev libspdlog-dev libnanoflann-dev
+  # gzip of the support bundle (core/io/tar_gz.cc); also pulled in by OpenCV, named as we link it
+  zlib1g-dev
   # ray casting for the simulated rig, OBJ reading
   libembree-dev libtinyobjloader-dev
   # tests and benchmarks

@@ -11,6 +11,8 @@ add_executable(colorscan-cli
   reprocess_command.cc
   merge_command.cc
   scan_command.cc
+  session_log_cli.cc
+  support_bundle_command.cc
   terminal_progress.cc)
 target_link_libraries(colorscan-cli PRIVATE colorscan_app CLI11::CLI11)
 colorscan_warnings(colorscan-cli)

@@ -18,5 +18,6 @@ void AddCaptureCommand(CLI::App& app, Runner& run);
 void AddRigCommand(CLI::App& app, Runner& run);  // rig check
 void AddCalibrateCommand(CLI::App& app, Runner& run);
 void AddMergeCommand(CLI::App& app, Runner& run);
+void AddSupportBundleCommand(CLI::App& app, Runner& run);
 
 }  // namespace colorscan::app::cli

@@ -3,7 +3,25 @@
 #include <iostream>
 
 #include "app/cli/commands.h"
+#include "app/cli/session_log_cli.h"
 #include "core/common/errors.h"
+
+namespace {
+
+// CLI11 says only "A subcommand is required" for a misspelt command: name it and the commands.
+bool RefuseUnknownCommand(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  const std::string word = argv[1];
+  std::string known;
+  for (const CLI::App* command : app.get_subcommands({})) {
+    if (command->get_name() == word) return false;
+    known += (known.empty() ? "" : ", ") + command->get_name();
+  }
+  std::cerr << "colorscan-cli: unknown command '" << word << "' (expected one of: " << known << ")\n";
+  return true;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace colorscan;
@@ -20,6 +38,8 @@ int main(int argc, char** argv) {
   app::cli::AddRigCommand(app, run);
   app::cli::AddCalibrateCommand(app, run);
   app::cli::AddMergeCommand(app, run);
+  app::cli::AddSupportBundleCommand(app, run);
+  if (RefuseUnknownCommand(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -30,13 +50,14 @@ int main(int argc, char** argv) {
     app.exit(e);  // prints the message and usage
     return 2;
   }
+  app::cli::StartCliSessionLog(argc, argv);
   try {
-    return run();
+    return app::cli::LogExit(run());
   } catch (const core::InputError& e) {
     std::cerr << "colorscan-cli: " << e.what() << "\n";
-    return 2;
+    return app::cli::LogExit(2, e.what());
   } catch (const std::exception& e) {
     std::cerr << "colorscan-cli: " << e.what() << "\n";
-    return 1;
+    return app::cli::LogExit(1, e.what());
   }
 }

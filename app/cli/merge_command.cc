@@ -5,6 +5,7 @@
 #include "app/cli/terminal_progress.h"
 #include "app/merge/merge_job.h"
 #include "core/common/errors.h"
+#include "core/log/session_log.h"
 
 namespace colorscan::app::cli {
 namespace {
@@ -22,6 +23,7 @@ int RunMergeCommand(const MergeArguments& a) {
     throw core::InputError("PROJECT " + project + ": no project.json (not a colorscan project)");
   for (const std::string& out : {a.options.model_path, a.options.mesh_path})
     if (!out.empty() && std::filesystem::is_directory(out)) throw core::InputError(out + ": is a folder, expected a .ply file");
+  core::log::AddProjectLog(project);
   TerminalProgress progress(a.quiet);
   CancelOnSignal cancel_on_signal(progress);
   const MergeResult r = RunMerge(a.options, progress);
@@ -58,7 +60,9 @@ void AddMergeCommand(CLI::App& app, Runner& run) {
   merge->add_option("--mesh", args->options.mesh_path, "also write a colored triangle mesh (volumetric integration)");
   merge->add_option("--mesh-voxel", args->options.mesh.voxel_mm, "the mesh's voxel edge, mm")
       ->check(CLI::Range(0.1, 10.0))->capture_default_str();
-  merge->add_option("--target-faces", args->options.mesh_cleanup.target_faces, "decimate the mesh to at most this many triangles (0: keep all)");
+  // Checked as a signed number: CLI11 would read -5 into the unsigned count as a huge one.
+  merge->add_option("--target-faces", args->options.mesh_cleanup.target_faces, "decimate the mesh to at most this many triangles (0: keep all)")
+      ->check(CLI::Range(0LL, 1000000000LL));
   merge->add_option("--max-hole-edges", args->options.mesh_cleanup.max_hole_edges, "fill mesh holes of at most this many boundary edges")
       ->check(CLI::Range(0, 100000))->capture_default_str();
   merge->add_flag("--watertight", args->options.mesh_cleanup.watertight, "close every hole of the mesh (for printing)");

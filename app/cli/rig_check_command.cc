@@ -47,6 +47,10 @@ int RunAlign(const AlignArguments& a) {
   hw::AlignmentOptions options;
   options.confirmed = a.confirm_laser;
   options.duration = std::chrono::seconds(a.seconds);
+  if (!a.confirm_laser)  // the flag by name; AlignmentOptions::Validate() says why it is needed
+    throw core::InputError(
+        "rig align: the laser stays on continuously, which needs explicit confirmation: give --confirm-laser "
+        "(eye protection on, beam path clear)");
   options.Validate();  // before anything is opened
   TerminalProgress progress(false);
   CancelOnSignal cancel_on_signal(progress);

@@ -8,6 +8,7 @@
 #include "app/scan/scan_session.h"
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
+#include "core/log/session_log.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
 
@@ -46,6 +47,8 @@ int RunResume(const ScanArguments& a, core::Progress& progress) {
   const RecoveryReport recovered = RecoverProject(a.resume);
   for (const auto& f : recovered.removed_files) std::cerr << "colorscan-cli: removed the leftover " << f << "\n";
   for (int i : recovered.adopted_frames) std::cerr << "colorscan-cli: frame " << i << " was complete on disk: kept\n";
+  core::log::AddProjectLog(a.resume);
+  for (const auto& f : recovered.removed_files) core::log::Warn("resume: removed the leftover " + f);
   const ProjectManifest& m = recovered.manifest;
   const int next = m.frames.empty() ? 0 : m.frames.back().index + 1;
   if (next >= m.plan.frames) {
@@ -96,6 +99,7 @@ int RunScan(const ScanArguments& a) {
     return 130;
   }
   PrepareOutputDirectory(a.out, a.force);
+  core::log::AddProjectLog(a.out);
 
   ScanOptions options;
   options.frames = a.frames;

@@ -15,6 +15,7 @@
 #include <QFileInfo>
 
 #include "core/common/errors.h"
+#include "core/log/session_log.h"
 #include <QSettings>
 
 #include "ui/io/model_loader.h"
@@ -77,6 +78,30 @@ Options ParseArguments(int argc, char** argv) {
   return options;
 }
 
+// Qt's warnings and errors also go to the session log (docs/reliability.md); they still reach
+// stderr as with Qt's own handler.
+void LogQtMessage(QtMsgType type, const QMessageLogContext&, const QString& message) {
+  const std::string text = "Qt: " + message.toStdString();
+  if (type == QtWarningMsg)
+    colorscan::core::log::Warn(text);
+  else if (type == QtCriticalMsg || type == QtFatalMsg)
+    colorscan::core::log::Error(text);
+  else
+    colorscan::core::log::Debug(text);
+  std::cerr << message.toLocal8Bit().constData() << "\n";
+}
+
+// The GUI session's log in the standard log folder; without one the window still opens.
+void StartGuiSessionLog() {
+  try {
+    colorscan::core::log::StartSessionLog("colorscan", colorscan::core::log::DefaultLogDir());
+    colorscan::core::log::Info("colorscan " COLORSCAN_VERSION " started");
+    qInstallMessageHandler(LogQtMessage);
+  } catch (const std::exception& error) {
+    std::cerr << "colorscan: warning: no session log: " << error.what() << "\n";
+  }
+}
+
 int RunWindow(int argc, char** argv, const Options& options,
               const std::optional<colorscan::ui::LoadedModel>& model) {
   colorscan::ui::VtkViewport::SetDefaultSurfaceFormat();  // before QApplication
@@ -118,15 +143,18 @@ int main(int argc, char** argv) {
     std::cout << "colorscan " << COLORSCAN_VERSION << "\n";
     return 0;
   }
+  StartGuiSessionLog();
   try {
     std::optional<colorscan::ui::LoadedModel> model;
     if (options.file) model = colorscan::ui::LoadModel(*options.file);
     return RunWindow(argc, argv, options, model);
   } catch (const InputError& error) {
     std::cerr << "colorscan: " << error.what() << "\n";
+    colorscan::core::log::Error(error.what());
     return kExitUsage;
   } catch (const std::exception& error) {
     std::cerr << "colorscan: " << error.what() << "\n";
+    colorscan::core::log::Error(error.what());
     return kExitFailure;
   }
 }

@@ -9,6 +9,7 @@
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
 #include "core/io/ply.h"
+#include "core/log/session_log.h"
 #include "hardware/laser_off_guard.h"
 #include "hardware/safety/laser_watchdog.h"
 #include "hardware/sim/sim_world.h"
@@ -143,6 +144,8 @@ ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const
     if (rig.simulation) rig.simulation->WriteGroundTruth(dir + "/ground_truth", options.frames);
   }
 
+  core::log::Info("scanning frames " + std::to_string(options.first_frame) + ".." + std::to_string(options.frames - 1) +
+                  " into " + dir);
   for (int index = options.first_frame; index < options.frames; ++index) {
     const auto start = std::chrono::steady_clock::now();
     rig.positioner->PlaceForFrame(index);
@@ -156,6 +159,7 @@ ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const
     }
     const core::OrganizedFrame frame = ScanFrame(rig, calibration, frame_options, progress, &cancelled);
     if (cancelled) {
+      core::log::Warn("scan interrupted in frame " + std::to_string(index) + ": it is left out");
       result.cancelled = true;  // the interrupted frame is left out, cleanly
       break;
     }
@@ -176,6 +180,8 @@ ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const
     record.scan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.manifest.frames.push_back(record);
     WriteManifest(dir, result.manifest);
+    core::log::Info("frame " + std::to_string(index) + " saved: " + record.file + ", " +
+                    std::to_string(record.points) + " points, " + std::to_string(record.scan_seconds) + " s");
     progress.Report("frames", std::size_t(index + 1), std::size_t(options.frames));
   }
   return result;

@@ -72,4 +72,21 @@ Json ToJson(const Eigen::MatrixXd& m) {
   return rows;
 }
 
+void CheckKnownKeys(const JsonFields& f, const Json& object, const std::string& path,
+                    const std::set<std::string>& known) {
+  if (!object.is_object()) f.Fail(path, "an object");
+  for (const auto& [key, value] : object.items())
+    if (!known.count(key)) f.Fail(JsonFields::Join(path, key), "one of the known fields (this one is unknown)");
+}
+
+int IntegerOr(const JsonFields& f, const Json& section, const std::string& path, const char* key, int fallback,
+              int min, int max) {
+  return section.contains(key) ? f.Integer(section[key], path + "." + key, min, max) : fallback;
+}
+
+double NumberOr(const JsonFields& f, const Json& section, const std::string& path, const char* key,
+                double fallback, double min, double max) {
+  return section.contains(key) ? f.NumberIn(section[key], path + "." + key, min, max) : fallback;
+}
+
 }  // namespace colorscan::core

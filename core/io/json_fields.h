@@ -4,6 +4,7 @@
 // nlohmann/json.
 
 #include <cmath>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,5 +57,16 @@ class JsonFields {
 };
 
 Json ToJson(const Eigen::MatrixXd& matrix);  // rows of numbers
+
+// The readers of versioned files with optional fields (the rig files, hardware/rig_config.cc and
+// hardware/sim/sim_rig_config.cc). A field of this version is either known or refused: a typo
+// must not silently fall back to a default.
+void CheckKnownKeys(const JsonFields& f, const Json& object, const std::string& path,
+                    const std::set<std::string>& known);
+// section[key] within [min, max] when present, else `fallback`; the error names path.key.
+int IntegerOr(const JsonFields& f, const Json& section, const std::string& path, const char* key, int fallback,
+              int min, int max);
+double NumberOr(const JsonFields& f, const Json& section, const std::string& path, const char* key,
+                double fallback, double min, double max);
 
 }  // namespace colorscan::core

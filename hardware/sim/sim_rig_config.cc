@@ -18,14 +18,7 @@ const char* const kDefaultRigJson =
 #include "sim_default_rig.inc"
     ;
 
-// Refuses fields this version does not know: a typo must not silently fall back to a default.
-void CheckKnownKeys(const JsonFields& f, const Json& object, const std::string& path,
-                    const std::set<std::string>& known) {
-  if (!object.is_object()) f.Fail(path, "an object");
-  for (const auto& [key, value] : object.items()) {
-    if (!known.count(key)) f.Fail(JsonFields::Join(path, key), "one of the known fields (this one is unknown)");
-  }
-}
+using core::CheckKnownKeys;
 
 template <std::size_t N>
 void ReadArray(const JsonFields& f, const Json& section, const std::string& path, const char* key,
@@ -42,12 +35,12 @@ void ReadArray(const JsonFields& f, const Json& section, const std::string& path
 
 void ReadNumber(const JsonFields& f, const Json& section, const std::string& path, const char* key,
                 double& out, double min, double max) {
-  if (section.contains(key)) out = f.NumberIn(section[key], path + "." + key, min, max);
+  out = core::NumberOr(f, section, path, key, out, min, max);
 }
 
 void ReadInteger(const JsonFields& f, const Json& section, const std::string& path, const char* key,
                  int& out, int min, int max) {
-  if (section.contains(key)) out = f.Integer(section[key], path + "." + key, min, max);
+  out = core::IntegerOr(f, section, path, key, out, min, max);
 }
 
 void CheckBackend(const JsonFields& f, const Json& section, const std::string& path) {
@@ -207,6 +200,8 @@ core::Calibration SimRigConfig::TrueCalibration() const {
 }
 
 SimRigConfig DefaultSimRig() { return Parse(kDefaultRigJson, "resources/rigs/sim-default.json", SimRigConfig{}); }
+
+const char* DefaultSimRigJson() { return kDefaultRigJson; }
 
 SimRigConfig SimRigByName(const std::string& name) {
   SimRigConfig rig = DefaultSimRig();

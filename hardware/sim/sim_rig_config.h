@@ -66,6 +66,8 @@ struct SimRigConfig {
 
 // The default rig (resources/rigs/sim-default.json, compiled in).
 SimRigConfig DefaultSimRig();
+// The text of resources/rigs/sim-default.json as compiled in (for the support bundle).
+const char* DefaultSimRigJson();
 // "sim" or "sim:ideal" (the default without speckle, microstep errors and filter shift).
 SimRigConfig SimRigByName(const std::string& name);
 // Parses a rig JSON whose devices are all "sim". Throws core::InputError naming the field.

@@ -45,3 +45,16 @@ target_link_libraries(test_merge_end_to_end PRIVATE nlohmann_json::nlohmann_json
 colorscan_test(test_merge_cli SOURCES test_merge_cli.cc LIBS colorscan_core LABELS cli)
 target_compile_definitions(test_merge_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_merge_cli colorscan-cli)
+# The soak test (docs/reliability.md): 120 frames scanned, merged in batches, saved, reopened;
+# memory and open files stay flat. Label soak only: `ctest --preset release` excludes it,
+# `ctest --preset soak` runs it (about 15 minutes on a quiet 2-core machine).
+colorscan_test(test_soak SOURCES test_soak.cc LIBS colorscan_app LABELS soak ONE_PROCESS)
+set_tests_properties(test_soak PROPERTIES TIMEOUT 7200)
+# The session log and `colorscan-cli support-bundle`, read back with tar (docs/reliability.md).
+colorscan_test(test_support_bundle SOURCES test_support_bundle.cc LIBS colorscan_core LABELS cli ONE_PROCESS)
+target_compile_definitions(test_support_bundle PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_support_bundle colorscan-cli)
+# Bad input everywhere: every command's options and the rig and calibration files, one table.
+colorscan_test(test_bad_input SOURCES test_bad_input.cc LIBS colorscan_core LABELS cli ONE_PROCESS)
+target_compile_definitions(test_bad_input PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_bad_input colorscan-cli)
