@@ -9,6 +9,7 @@
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
 #include "core/io/ply.h"
+#include "core/log/session_log.h"
 #include "hardware/laser_off_guard.h"
 #include "hardware/lost_camera.h"
 #include "hardware/safety/laser_watchdog.h"
@@ -172,6 +173,8 @@ bool ScanAndSaveFrame(hw::Rig& rig, const core::Calibration& calibration, const 
   record.scan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest.frames.push_back(record);
   WriteManifest(dir, manifest);
+  core::log::Info("frame " + std::to_string(index) + " saved: " + record.file + ", " + std::to_string(record.points) +
+                  " points, " + std::to_string(record.scan_seconds) + " s");
   progress.Report("frames", std::size_t(index + 1), std::size_t(options.frames));
   return true;
 }
@@ -198,13 +201,17 @@ ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const
     if (rig.simulation) rig.simulation->WriteGroundTruth(dir + "/ground_truth", options.frames);
   }
 
+  core::log::Info("scanning frames " + std::to_string(options.first_frame) + ".." + std::to_string(options.frames - 1) +
+                  " into " + dir);
   for (int index = options.first_frame; index < options.frames; ++index) {
     try {
       if (!ScanAndSaveFrame(rig, calibration, options, index, result.manifest, progress)) {
+        core::log::Warn("scan interrupted in frame " + std::to_string(index) + ": it is left out");
         result.cancelled = true;  // the interrupted frame is left out, cleanly
         break;
       }
     } catch (const std::exception& e) {
+      core::log::Error("frame " + std::to_string(index) + " failed: " + e.what());
       throw FrameFailedError("frame " + std::to_string(index) + " failed: " + e.what() + ". The laser is off; the " +
                              std::to_string(result.manifest.frames.size()) + " completed frame(s) are kept in " + dir);
     }
