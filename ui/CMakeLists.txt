@@ -23,19 +23,35 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 colorscan_library(colorscan_ui
   main_window.cc
   main_window.h
+  main_window_calibration.cc
   main_window_menus.cc
+  main_window_merge.cc
+  merge/merge_animation.cc
+  merge/merge_animation.h
+  calibration/calibration_charts.cc
+  calibration/calibration_charts.h
+  calibration/camera_calibration_wizard.cc
+  calibration/camera_calibration_wizard.h
+  calibration/laser_calibration_wizard.cc
+  calibration/laser_calibration_wizard.h
+  calibration/save_calibration_page.cc
+  calibration/save_calibration_page.h
   io/cloud_edit.cc
   io/cloud_edit.h
   io/model_loader.cc
   io/model_loader.h
   panels/camera_view_panel.cc
   panels/camera_view_panel.h
+  panels/merge_panel.cc
+  panels/merge_panel.h
   panels/rig_panel.cc
   panels/rig_panel.h
   panels/scan_panel.cc
   panels/scan_panel.h
   panels/view_panel.cc
   panels/view_panel.h
+  rig/calibration_session.cc
+  rig/calibration_session.h
   rig/device_tap.cc
   rig/device_tap.h
   rig/live_picture.cc

@@ -23,6 +23,7 @@
 #include "ui/panels/rig_panel.h"
 #include "ui/panels/scan_panel.h"
 #include "ui/panels/view_panel.h"
+#include "ui/rig/calibration_session.h"
 #include "ui/rig/rig_controller.h"
 #include "ui/viewport/lasso_tool.h"
 #include "ui/viewport/measure_tool.h"
@@ -100,6 +101,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   // owns the devices and the alignment timer.
   connect(rig_thread_, &QThread::finished, controller_, [c = controller_] { c->Shutdown(); },
           Qt::DirectConnection);
+  CreateCalibrationSession();
   rig_thread_->start();
 
   measure_tool_ = new MeasureTool(viewport_, cloud_view_.get(), overlay_.get(), this);
@@ -122,6 +124,7 @@ MainWindow::~MainWindow() {
   controller_->RequestCancel();
   rig_thread_->quit();
   rig_thread_->wait();
+  delete calibration_session_;
   delete controller_;
   measure_tool_->SetEnabled(false);
   lasso_tool_->SetEnabled(false);
@@ -147,6 +150,7 @@ void MainWindow::CreateDocks() {
   QDockWidget* scan = add_dock(scan_panel_, tr("Scan"), QStringLiteral("scan_dock"), Qt::RightDockWidgetArea);
   QDockWidget* view = add_dock(view_panel_, tr("View"), QStringLiteral("view_dock"), Qt::RightDockWidgetArea);
   tabifyDockWidget(scan, view);
+  CreateMergeDock(scan);
   scan->raise();
   connect(measure_tool_, &MeasureTool::measured, view_panel_, &ViewPanel::SetMeasureText);
   connect(measure_tool_, &MeasureTool::measured, this, [this](const QString& text) {
@@ -249,6 +253,7 @@ void MainWindow::ShowModel(const LoadedModel& model, bool fit_camera) {
 
 // The title, the status bar and the panels after a new model is shown (cloud_view_ has it).
 void MainWindow::ShowModelStatus(const LoadedModel& model) {
+  if (!model.project_dir.empty()) ShowProjectToMerge(QString::fromStdString(model.project_dir));
   measure_tool_->Clear();
   view_panel_->CloudChanged();
   const QLocale locale;

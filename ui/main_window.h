@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <QMainWindow>
+#include <QPointer>
 #include <QString>
 #include <QStringList>
 #include <QPointF>
@@ -18,13 +19,20 @@
 #include "ui/viewport/cloud_view.h"
 
 class QLabel;
+class QDockWidget;
 class QMenu;
 class QThread;
+class QToolBar;
 
 namespace colorscan::ui {
 
+class CalibrationSession;
+class CameraCalibrationWizard;
 class CameraViewPanel;
+class LaserCalibrationWizard;
 class LassoTool;
+class MergeAnimation;
+class MergePanel;
 class MeasureTool;
 class RigController;
 class RigPanel;
@@ -71,6 +79,12 @@ class MainWindow : public QMainWindow {
   void DeleteInsideOutline(const std::vector<QPointF>& outline);
   void SaveScreenshot(const QString& path);
 
+  // The calibration wizards (non-modal; one of each at a time: an open one is raised). They
+  // run on the rig thread through calibration_session() (main_window_calibration.cc).
+  CameraCalibrationWizard* OpenCameraWizard(int min_views = 6);
+  LaserCalibrationWizard* OpenLaserWizard(int step_stride = 1);
+  CalibrationSession* calibration_session() const { return calibration_session_; }
+
   VtkViewport* viewport() const { return viewport_; }
   const CloudView& cloud_view() const { return *cloud_view_; }
   CloudView& cloud_view() { return *cloud_view_; }
@@ -79,6 +93,8 @@ class MainWindow : public QMainWindow {
   ScanPanel* scan_panel() const { return scan_panel_; }
   CameraViewPanel* camera_view() const { return camera_view_; }
   ViewPanel* view_panel() const { return view_panel_; }
+  MergePanel* merge_panel() const { return merge_panel_; }
+  MergeAnimation* merge_animation() const { return merge_animation_; }
   MeasureTool* measure_tool() const { return measure_tool_; }
   LassoTool* lasso_tool() const { return lasso_tool_; }
   QStringList recent_files() const;
@@ -100,6 +116,10 @@ class MainWindow : public QMainWindow {
   void CreateDocks();
   void CreateMenus();
   void CreateViewMenu(QMenu* menu);
+  void CreateCalibrationMenu(QToolBar* toolbar);
+  void CreateCalibrationSession();
+  void CreateMergeDock(QDockWidget* tab_with);
+  void ShowProjectToMerge(const QString& project_dir);
   void ConnectController();
   void ChooseAndOpenFile();
   void ChooseAndExport();
@@ -123,10 +143,16 @@ class MainWindow : public QMainWindow {
   QLabel* cloud_status_ = nullptr;            // owned by the status bar
   QThread* rig_thread_ = nullptr;
   RigController* controller_ = nullptr;       // lives in rig_thread_, deleted after it ends
+  CalibrationSession* calibration_session_ = nullptr;  // likewise
+  QPointer<CameraCalibrationWizard> camera_wizard_;   // while open (deletes itself on close)
+  QPointer<LaserCalibrationWizard> laser_wizard_;     // likewise
+  bool rig_simulated_ = false;
   RigPanel* rig_panel_ = nullptr;
   ScanPanel* scan_panel_ = nullptr;
   CameraViewPanel* camera_view_ = nullptr;
   ViewPanel* view_panel_ = nullptr;
+  MergePanel* merge_panel_ = nullptr;
+  MergeAnimation* merge_animation_ = nullptr;
   MeasureTool* measure_tool_ = nullptr;
   LassoTool* lasso_tool_ = nullptr;
   QMenu* recent_menu_ = nullptr;

@@ -62,6 +62,8 @@ void MainWindow::CreateMenus() {
   toolbar->addAction(pause);
   toolbar->addAction(cancel);
 
+  CreateCalibrationMenu(toolbar);
+
   QMenu* view = menuBar()->addMenu(tr("&View"));
   CreateViewMenu(view);
   QAction* measure = view->addAction(tr("&Measure"));

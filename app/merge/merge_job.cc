@@ -70,9 +70,17 @@ MergeResult RunMerge(const MergeOptions& options, core::Progress& progress) {
   MergeResult result;
   result.model_path = options.model_path.empty() ? options.project_dir + "/model.ply" : options.model_path;
   result.registration_path = options.project_dir + "/registration.json";
+  std::vector<FrameRecord> records;
+  for (const int index : options.frames) {
+    if (index < 0 || std::size_t(index) >= manifest.frames.size())
+      throw core::InputError("merge: frame " + std::to_string(index) + " is not in " + options.project_dir +
+                             "/project.json (it has " + std::to_string(manifest.frames.size()) + " frames)");
+    records.push_back(manifest.frames[std::size_t(index)]);
+  }
+  if (options.frames.empty()) records = manifest.frames;
   std::vector<core::PointCloud> frames;
-  for (const FrameRecord& record : manifest.frames) {
-    progress.Report("reading frames", frames.size(), manifest.frames.size());
+  for (const FrameRecord& record : records) {
+    progress.Report("reading frames", frames.size(), records.size());
     frames.push_back(core::ReadPly(options.project_dir + "/" + record.file));
     if (frames.back().empty()) throw core::InputError(options.project_dir + "/" + record.file + ": the frame has no points");
     result.frame_files.push_back(record.file);
@@ -88,6 +96,7 @@ MergeResult RunMerge(const MergeOptions& options, core::Progress& progress) {
   if (result.registration.cancelled) return result.cancelled = true, result;
   frames.clear();  // the support-free copies in the registration result are what fusion needs
   WriteRegistrationJson(result.registration_path, result);
+  if (options.on_registered) options.on_registered(result);
 
   const auto fuse_start = Clock::now();
   progress.Report("fusing the model", 0, 1);

@@ -5,6 +5,7 @@
 // files; the calibration, when present, gives each frame's camera centre (normal orientation,
 // color weights by viewing angle).
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,11 @@
 
 namespace colorscan::app {
 
+struct MergeResult;
+
 struct MergeOptions {
   std::string project_dir;
+  std::vector<int> frames;           // indexes into project.json's frame list to merge; empty: all
   std::string model_path;            // empty: PROJECT/model.ply
   std::string mesh_path;             // empty: no mesh
   bool allow_unregistered = false;   // true: frames that do not register are left out (else RuntimeError)
@@ -25,6 +29,9 @@ struct MergeOptions {
   core::CloudFusionOptions fusion;
   core::TsdfOptions mesh;               // used when mesh_path is given
   core::MeshCleanupOptions mesh_cleanup;
+  // Called (on the merging thread) once the frames' poses are found, before fusion: the GUI
+  // shows the frames moving into place while the model is fused.
+  std::function<void(const MergeResult&)> on_registered;
 };
 
 struct MergeResult {
@@ -38,7 +45,8 @@ struct MergeResult {
   bool cancelled = false;
 };
 
-// Throws core::InputError for a missing/bad project or frame file (nothing written), and
+// Throws core::InputError for a missing/bad project or frame file or a frame index out of range
+// (nothing written), and
 // core::RuntimeError when a frame cannot be registered and !allow_unregistered (then
 // registration.json and the model of the registered frames have been written, and the message
 // names the frames).

@@ -23,9 +23,24 @@ add_executable(test_ui_rig
   pixel_census.h
   test_main.cc
   test_rig_window.cc
+  wait_for.h
 )
 target_link_libraries(test_ui_rig PRIVATE colorscan_ui colorscan_core Qt6::Test GTest::gtest)
 colorscan_warnings(test_ui_rig)
+
+# The workflow on the simulated rig: the calibration wizards and the merge view, each its own
+# ctest test (one executable, two filters).
+add_executable(test_ui_workflow
+  pixel_census.cc
+  pixel_census.h
+  test_calibration_wizards.cc
+  test_main.cc
+  test_merge_view.cc
+  wait_for.h
+)
+target_link_libraries(test_ui_workflow PRIVATE colorscan_ui colorscan_app colorscan_hardware colorscan_core
+                      nlohmann_json::nlohmann_json Qt6::Test GTest::gtest)
+colorscan_warnings(test_ui_workflow)
 
 # The screen is big enough for the tests' 800x600 windows at a device pixel ratio of 2: on a
 # smaller one the window is squeezed and the scene the tests expect no longer fits in view.
@@ -38,4 +53,7 @@ set_tests_properties(test_ui.dpr2 PROPERTIES ENVIRONMENT "QT_SCALE_FACTOR=2")
 # xvfb-run -a picks a free display number, but two starting at the same moment can pick the
 # same one: tests that start an X server share the "xvfb" lock (ctest -j runs them in turn).
 add_test(NAME test_ui_rig COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_rig>)
+add_test(NAME test_ui_calibration COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_workflow> --gtest_filter=CalibrationWizardTest.*)
+add_test(NAME test_ui_merge COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_workflow> --gtest_filter=MergeViewTest.*)
 set_tests_properties(test_ui test_ui.dpr2 test_ui_rig PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb)
+set_tests_properties(test_ui_calibration test_ui_merge PROPERTIES LABELS gui TIMEOUT 900 RESOURCE_LOCK xvfb)

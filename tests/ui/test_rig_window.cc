@@ -5,7 +5,6 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QListWidget>
@@ -20,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/ui/pixel_census.h"
+#include "tests/ui/wait_for.h"
 #include "ui/main_window.h"
 #include "ui/panels/camera_view_panel.h"
 #include "ui/panels/rig_panel.h"
@@ -35,14 +35,6 @@ using namespace colorscan::ui::test;
 
 // (QSignalSpy records a signal in the thread that emits it, so a spy on the controller fires
 // before the window's queued slots have run: tests wait for the panels as well.)
-// Runs the event loop until `done` or `timeout_ms`; returns done().
-template <typename F>
-bool WaitFor(F done, int timeout_ms) {
-  QElapsedTimer timer;
-  timer.start();
-  while (!done() && timer.elapsed() < timeout_ms) QApplication::processEvents(QEventLoop::AllEvents, 20);
-  return done();
-}
 
 class RigWindowTest : public ::testing::Test {
  protected:

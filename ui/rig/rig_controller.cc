@@ -114,6 +114,7 @@ void RigController::OpenRig(const QString& spec) {
     }
     // A simulated rig knows its true calibration; a real one needs the calibration wizard.
     calibration_ = rig->simulation ? rig->simulation->true_calibration() : core::Calibration{};
+    calibration_source_ = "simulator truth";
     rig_ = std::move(rig);
     state_.open = true;
     state_.name = spec;
@@ -301,7 +302,7 @@ void RigController::Scan(const ScanRequest& request) {
     options.frames = request.frames;
     options.project_dir = Local(request.project_dir);
     options.frame.step_stride = request.step_stride;
-    cancelled = app::ScanProject(*rig_, calibration_, Local(state_.name), "simulator truth",
+    cancelled = app::ScanProject(*rig_, calibration_, Local(state_.name), calibration_source_,
                                  options, progress).cancelled;
   } catch (const std::exception& error) {
     emit failed(tr("Scan"), QString::fromStdString(error.what()));

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <string>
 
 #include <QMetaType>
 #include <QObject>
@@ -66,6 +67,17 @@ class RigController : public QObject {
   // Thread-safe. A paused scan waits before its next laser picture, with the laser off.
   void SetPaused(bool paused);
 
+  // For the calibration session, which runs in this controller's thread (never call these
+  // from another thread): the open rig (nullptr when none), the calibration scans use, and
+  // replacing it with one the wizards made.
+  hw::Rig* rig_in_thread() const { return rig_.get(); }
+  const core::Calibration& calibration() const { return calibration_; }
+  // `source` is what the project records as the calibration's origin (a file path).
+  void UseCalibration(const core::Calibration& calibration, const std::string& source) {
+    calibration_ = calibration;
+    calibration_source_ = source;
+  }
+
  public slots:
   // Opens "sim", "sim:ideal" or a rig JSON file (hw::OpenRig); closes the previous rig.
   void OpenRig(const QString& spec);
@@ -108,6 +120,7 @@ class RigController : public QObject {
   std::unique_ptr<hw::Rig> rig_;
   PausableLaser* laser_ = nullptr;  // owned by rig_
   core::Calibration calibration_;
+  std::string calibration_source_;
   RigState state_;
   QTimer* alignment_timer_ = nullptr;  // created in this thread, on first use
   std::chrono::steady_clock::time_point alignment_end_;

@@ -1,0 +1,74 @@
+// The main window's calibration wizards: the Calibrate menu and toolbar entries, and the
+// calibration session that runs the wizards' engines in the rig thread.
+
+#include <QAction>
+#include <QDir>
+#include <QMenu>
+#include <QMenuBar>
+#include <QStatusBar>
+#include <QThread>
+#include <QToolBar>
+
+#include "ui/calibration/camera_calibration_wizard.h"
+#include "ui/calibration/laser_calibration_wizard.h"
+#include "ui/main_window.h"
+#include "ui/rig/calibration_session.h"
+#include "ui/rig/rig_controller.h"
+
+namespace colorscan::ui {
+namespace {
+
+QString DefaultCalibrationPath(const QString& name) { return QDir::home().filePath(name); }
+
+}  // namespace
+
+void MainWindow::CreateCalibrationSession() {
+  calibration_session_ = new CalibrationSession(controller_);
+  calibration_session_->moveToThread(rig_thread_);
+  connect(controller_, &RigController::stateChanged, this,
+          [this](const RigState& state) { rig_simulated_ = state.simulated; });
+  connect(calibration_session_, &CalibrationSession::saved, this, [this](const QString& which, const QString& path) {
+    statusBar()->showMessage(which == QLatin1String("camera")
+                                 ? tr("Camera calibration saved to %1; now calibrate the laser (Calibrate > Laser)").arg(path)
+                                 : tr("Calibration saved to %1; scans on this rig use it from now on").arg(path));
+  });
+}
+
+void MainWindow::CreateCalibrationMenu(QToolBar* toolbar) {
+  QMenu* menu = menuBar()->addMenu(tr("&Calibrate"));
+  QAction* camera = menu->addAction(tr("&Camera..."), this, [this] { OpenCameraWizard(); });
+  camera->setObjectName(QStringLiteral("calibrate_camera_action"));
+  camera->setToolTip(tr("Calibrate the camera with the two-plane target"));
+  QAction* laser = menu->addAction(tr("&Laser..."), this, [this] { OpenLaserWizard(); });
+  laser->setObjectName(QStringLiteral("calibrate_laser_action"));
+  laser->setToolTip(tr("Calibrate the laser planes (after the camera)"));
+  toolbar->addSeparator();
+  toolbar->addAction(camera);
+  toolbar->addAction(laser);
+}
+
+CameraCalibrationWizard* MainWindow::OpenCameraWizard(int min_views) {
+  if (camera_wizard_ == nullptr) {
+    const CameraWizardSettings settings{.min_views = min_views, .simulated = rig_simulated_,
+                                        .default_path = DefaultCalibrationPath(QStringLiteral("colorscan-camera.json"))};
+    camera_wizard_ = new CameraCalibrationWizard(calibration_session_, settings, this);
+    camera_wizard_->setAttribute(Qt::WA_DeleteOnClose);
+  }
+  camera_wizard_->show();
+  camera_wizard_->raise();
+  return camera_wizard_;
+}
+
+LaserCalibrationWizard* MainWindow::OpenLaserWizard(int step_stride) {
+  if (laser_wizard_ == nullptr) {
+    const LaserWizardSettings settings{.step_stride = step_stride,
+                                       .default_path = DefaultCalibrationPath(QStringLiteral("colorscan-calibration.json"))};
+    laser_wizard_ = new LaserCalibrationWizard(calibration_session_, settings, this);
+    laser_wizard_->setAttribute(Qt::WA_DeleteOnClose);
+  }
+  laser_wizard_->show();
+  laser_wizard_->raise();
+  return laser_wizard_;
+}
+
+}  // namespace colorscan::ui
