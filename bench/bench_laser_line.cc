@@ -36,6 +36,14 @@ void BM_LaserLineCog(benchmark::State& state) {
 }
 BENCHMARK(BM_LaserLineCog)->Unit(benchmark::kMicrosecond);
 
+// Steger's ridge detector (a 2D Hessian around each row's peak).
+void BM_LaserLineSteger(benchmark::State& state) {
+  LaserLineOptions options;
+  options.method = LineMethod::kSteger;
+  RunExtraction(state, options, false);
+}
+BENCHMARK(BM_LaserLineSteger)->Unit(benchmark::kMicrosecond);
+
 // The plain reference implementation of the default method (what the fast path is checked
 // against), for scale.
 void BM_LaserLineGaussianReference(benchmark::State& state) { RunExtraction(state, {}, true); }

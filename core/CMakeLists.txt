@@ -57,6 +57,7 @@ colorscan_library(colorscan_core
   laserline/laser_line_reference.cc
   laserline/line_rows.cc
   laserline/site_scan.cc
+  laserline/steger_ridge.cc
   pipeline/frame_pipeline.cc
   registration/cloud_geometry.cc
   registration/features.cc

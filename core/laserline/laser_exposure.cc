@@ -19,8 +19,8 @@ std::string LaserExposureOptions::Validate() const {
   return {};
 }
 
-double NextLaserExposureUs(const Image8& picture, PixelFormat format, double exposure_us,
-                           const LaserExposureOptions& options) {
+std::optional<double> LaserExposureForLine(const Image8& picture, PixelFormat format, double exposure_us,
+                                           const LaserExposureOptions& options) {
   if (const std::string problem = options.Validate(); !problem.empty())
     throw InputError("laser exposure options: " + problem);
   if (!(exposure_us > 0)) throw InputError("the laser picture's exposure must be above 0 us");
@@ -36,15 +36,20 @@ double NextLaserExposureUs(const Image8& picture, PixelFormat format, double exp
     std::nth_element(row_values.begin(), row_values.begin() + sites / 2, row_values.end());
     if (peak - row_values[sites / 2] >= options.min_line_dn) peaks.push_back(peak);
   }
-  double next = 2 * exposure_us;  // nothing seen: try more light
-  if (!peaks.empty()) {
-    const std::size_t k = std::min(peaks.size() - 1, std::size_t(options.percentile * (peaks.size() - 1) + 0.5));
-    std::nth_element(peaks.begin(), peaks.begin() + k, peaks.end());
-    const double peak_above_black = std::max(1.0, peaks[k] - options.black_level_dn);
-    next = exposure_us * options.target_peak_dn / peak_above_black;
-    if (peaks[k] >= 255) next = std::min(next, options.saturated_cut * exposure_us);  // clipped: only "less" is known
-  }
+  if (peaks.empty()) return std::nullopt;
+  const std::size_t k = std::min(peaks.size() - 1, std::size_t(options.percentile * (peaks.size() - 1) + 0.5));
+  std::nth_element(peaks.begin(), peaks.begin() + k, peaks.end());
+  const double peak_above_black = std::max(1.0, peaks[k] - options.black_level_dn);
+  double next = exposure_us * options.target_peak_dn / peak_above_black;
+  if (peaks[k] >= 255) next = std::min(next, options.saturated_cut * exposure_us);  // clipped: only "less" is known
   return std::clamp(next, options.min_exposure_us, options.max_exposure_us);
+}
+
+double NextLaserExposureUs(const Image8& picture, PixelFormat format, double exposure_us,
+                           const LaserExposureOptions& options) {
+  const std::optional<double> next = LaserExposureForLine(picture, format, exposure_us, options);
+  // Nothing seen: try more light.
+  return next ? *next : std::clamp(2 * exposure_us, options.min_exposure_us, options.max_exposure_us);
 }
 
 std::vector<LineSample> MergeExposures(const std::vector<std::vector<LineSample>>& per_exposure,
@@ -55,15 +60,39 @@ std::vector<LineSample> MergeExposures(const std::vector<std::vector<LineSample>
   std::map<int, std::pair<LineSample, double>> best;  // row -> sample, its exposure
   for (std::size_t e = 0; e < per_exposure.size(); ++e)
     for (const LineSample& s : per_exposure[e]) {
+      if (s.saturated) continue;
       auto [it, inserted] = best.try_emplace(s.row, s, exposures_us[e]);
       const auto& [kept, kept_exposure] = it->second;
-      if (!inserted && (s.quality > kept.quality || (s.quality == kept.quality && exposures_us[e] > kept_exposure)))
+      if (!inserted && (s.peak_dn > kept.peak_dn || (s.peak_dn == kept.peak_dn && exposures_us[e] > kept_exposure)))
         it->second = {s, exposures_us[e]};
     }
   std::vector<LineSample> merged;
   merged.reserve(best.size());
   for (const auto& [row, kept] : best) merged.push_back(kept.first);
   return merged;
+}
+
+}  // namespace colorscan::core
+
+namespace colorscan::core {
+
+ExposureMode ExposureModeFromName(const std::string& name) {
+  if (name == "fixed") return ExposureMode::kFixed;
+  if (name == "auto") return ExposureMode::kAuto;
+  if (name == "multi") return ExposureMode::kMulti;
+  throw InputError("laser exposure \"" + name + "\" is unknown (expected fixed, auto or multi)");
+}
+
+std::string LaserExposurePlan::Validate() const {
+  if (std::string problem = control.Validate(); !problem.empty()) return problem;
+  if (mode != ExposureMode::kFixed && mode != ExposureMode::kAuto && mode != ExposureMode::kMulti)
+    return "mode is unknown";
+  if (multi_factors.empty() || multi_factors.size() > 8) return "multi_factors must hold 1 to 8 factors";
+  for (double f : multi_factors)
+    if (!(f > 0 && f <= 1000)) return "multi_factors must each be above 0 and at most 1000";
+  if (!(max_factor >= 1)) return "max_factor must be 1 or more";
+  if (!(retake_ratio > 1)) return "retake_ratio must be above 1";
+  return {};
 }
 
 }  // namespace colorscan::core

@@ -6,10 +6,18 @@
 // exposure that brings the line's peaks to a target: the given percentile of the per-row peak
 // (rows with a line only) is scaled to target_peak_dn. A picture with saturated peaks only
 // says "less", so the exposure is cut by at least saturated_cut then.
-// Merging: per row, the sample of the exposure with the highest quality (quality falls for
-// weak lines and is halved for saturated ones, laser_line.h rule 8); ties go to the longer
-// exposure (less shot noise). Rows no exposure found stay absent.
+// Merging (HDR-like): per row, the sample of the best-exposed picture: of the unsaturated
+// samples the one with the highest peak (the most signal against shot and read noise); ties go
+// to the longer exposure. Saturated samples are never kept (a clipped top is not the line's
+// shape), and rows no exposure found cleanly stay absent.
+//
+// In a scan (LaserExposurePlan, app/scan/laser_exposure_control.h): kFixed takes every laser
+// picture at the camera's exposure; kAuto starts there and sets each step's exposure from the
+// previous step's picture, taking a step again when its picture was off by more than
+// retake_ratio (bounded to the start exposure / max_factor .. * max_factor); kMulti takes each
+// step at the auto exposure times each of multi_factors and merges them.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,9 +42,29 @@ struct LaserExposureOptions {
 double NextLaserExposureUs(const Image8& picture, PixelFormat format, double exposure_us,
                            const LaserExposureOptions& options = {});
 
+// The same, or nothing when the picture shows no line (no row rises min_line_dn above its
+// median), so a caller may keep its exposure where the laser misses the object.
+std::optional<double> LaserExposureForLine(const Image8& picture, PixelFormat format, double exposure_us,
+                                           const LaserExposureOptions& options = {});
+
 // Samples of one step taken at several exposures (each in increasing row order) merged into one
 // line, in increasing row order.
 std::vector<LineSample> MergeExposures(const std::vector<std::vector<LineSample>>& per_exposure,
                                        const std::vector<double>& exposures_us);
+
+enum class ExposureMode { kFixed, kAuto, kMulti };
+
+// "fixed", "auto", "multi"; throws InputError naming the known ones for anything else.
+ExposureMode ExposureModeFromName(const std::string& name);
+
+struct LaserExposurePlan {
+  ExposureMode mode = ExposureMode::kFixed;
+  LaserExposureOptions control;
+  std::vector<double> multi_factors = {1, 4};  // kMulti: the exposures of a step / the auto one (> 0)
+  double max_factor = 16;    // the auto exposure stays within start / max_factor .. start * max_factor (>= 1)
+  double retake_ratio = 2;   // kAuto: a step is taken again when its exposure was off by more (> 1)
+
+  std::string Validate() const;
+};
 
 }  // namespace colorscan::core

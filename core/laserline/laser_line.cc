@@ -8,6 +8,7 @@
 #include "core/common/errors.h"
 #include "core/laserline/line_rows.h"
 #include "core/laserline/site_scan.h"
+#include "core/laserline/steger_ridge.h"
 
 namespace colorscan::core {
 namespace {
@@ -61,9 +62,17 @@ std::optional<Fit> WideCenterOfGravity(const std::uint8_t* row, int stride, int 
   return CenterOfGravity(row, stride, peak, wide, background);
 }
 
-std::optional<LineSample> FindInRow(const std::uint8_t* row, const SiteLayout& layout, int begin, int end,
-                                    const LaserLineOptions& options, int half) {
-  const int stride = layout.stride_bytes;
+// Rules 2-6 (peak, background, height, second peak, saturation) of one row, which every
+// method shares; nothing when the row has no clean line.
+struct RowPeak {
+  int peak = 0;
+  float background = 0, height = 0;
+  int saturated = 0;
+  bool top_clipped = false;  // a saturated site among the peak and its two neighbours
+};
+
+std::optional<RowPeak> FindRowPeak(const std::uint8_t* row, int stride, int begin, int end,
+                                   const LaserLineOptions& options, int half) {
   const std::uint8_t peak_value = MaxSite(row, stride, begin, end);
   const int peak = FirstSiteAtLeast(row, stride, begin, end, peak_value);
   const int lo = peak - half, hi = peak + half;
@@ -76,26 +85,44 @@ std::optional<LineSample> FindInRow(const std::uint8_t* row, const SiteLayout& l
   int saturated = 0;
   for (int i = lo; i <= hi; ++i) saturated += row[std::size_t(i) * stride] >= options.saturation_dn;
   if (saturated > options.max_saturated_samples) return std::nullopt;
-
-  std::optional<Fit> fit;
   const bool top_clipped = std::max({row[std::size_t(peak - 1) * stride], row[std::size_t(peak) * stride],
                                      row[std::size_t(peak + 1) * stride]}) >= options.saturation_dn;
-  if (options.method == LineMethod::kGaussianFit && !top_clipped) {
-    fit = GaussianFit(row, stride, peak, background);
-    if (fit && fit->sigma_sites > options.gaussian_max_width_sites)
-      fit = WideCenterOfGravity(row, stride, peak, begin, end, half, fit->sigma_sites);
+  return RowPeak{peak, background, height, saturated, top_clipped};
+}
+
+// The per-row methods' fit of rule 6 and 7.
+std::optional<Fit> FitRow(const std::uint8_t* row, int stride, const RowPeak& p, int begin, int end,
+                          const LaserLineOptions& options, int half) {
+  if (options.method != LineMethod::kGaussianFit || p.top_clipped)
+    return CenterOfGravity(row, stride, p.peak, half, p.background);
+  std::optional<Fit> fit = GaussianFit(row, stride, p.peak, p.background);
+  if (fit && fit->sigma_sites > options.gaussian_max_width_sites)
+    fit = WideCenterOfGravity(row, stride, p.peak, begin, end, half, fit->sigma_sites);
+  return fit;
+}
+
+std::optional<LineSample> FindInRow(const SiteGrid& grid, int v, const LaserLineOptions& options, int half) {
+  const int stride = grid.layout.stride_bytes, begin = grid.sites.begin, end = grid.sites.end;
+  const std::uint8_t* row = grid.picture->row(v);
+  const std::optional<RowPeak> p = FindRowPeak(row, stride, begin, end, options, half);
+  if (!p) return std::nullopt;
+  std::optional<Fit> fit;
+  if (options.method == LineMethod::kSteger) {
+    if (const auto ridge = StegerRidge(grid, v / grid.row_step, p->peak, p->background, options.steger_sigma_sites))
+      fit = Fit{ridge->offset_sites, ridge->sigma_sites};
   } else {
-    fit = CenterOfGravity(row, stride, peak, half, background);
+    fit = FitRow(row, stride, *p, begin, end, options, half);
   }
   if (!fit || fit->sigma_sites < options.min_width_sites) return std::nullopt;
-  const double width_px = fit->sigma_sites * layout.spacing_px;
+  const double width_px = fit->sigma_sites * grid.layout.spacing_px;
   if (width_px < options.min_width_px || width_px > options.max_width_px) return std::nullopt;
 
   LineSample sample;
-  sample.u_px = static_cast<float>((peak + fit->offset_sites) * layout.spacing_px);
-  sample.peak_dn = height;
+  sample.u_px = static_cast<float>((p->peak + fit->offset_sites) * grid.layout.spacing_px);
+  sample.peak_dn = p->height;
   sample.width_px = static_cast<float>(width_px);
-  sample.quality = static_cast<float>(LineQuality(height, saturated > 0, options));
+  sample.quality = static_cast<float>(LineQuality(p->height, p->saturated > 0, options));
+  sample.saturated = p->saturated > 0;
   if (sample.quality < options.min_quality) return std::nullopt;
   return sample;
 }
@@ -113,12 +140,29 @@ std::string LaserLineOptions::Validate() const {
     return "min_width_sites must be 0 or more and below gaussian_max_width_sites";
   if (!(max_row_jump_px > 0)) return "max_row_jump_px must be above 0";
   if (!(min_quality >= 0 && min_quality <= 1)) return "min_quality must be from 0 to 1";
-  if (method != LineMethod::kGaussianFit && method != LineMethod::kCenterOfGravity) return "method is unknown";
+  if (method != LineMethod::kGaussianFit && method != LineMethod::kCenterOfGravity && method != LineMethod::kSteger)
+    return "method is unknown";
+  if (!(steger_sigma_sites >= 0.5 && steger_sigma_sites <= 5)) return "steger_sigma_sites must be from 0.5 to 5";
   if (orientation != LineOrientation::kVertical && orientation != LineOrientation::kHorizontal)
     return "orientation is unknown";
   if (roi.u0_px < 0 || roi.v0_px < 0 || roi.width_px < 0 || roi.height_px < 0)
     return "roi must have non-negative u0_px, v0_px, width_px and height_px";
   return {};
+}
+
+LineMethod LineMethodFromName(const std::string& name) {
+  for (LineMethod m : {LineMethod::kGaussianFit, LineMethod::kCenterOfGravity, LineMethod::kSteger})
+    if (name == LineMethodName(m)) return m;
+  throw InputError("line method \"" + name + "\" is unknown (expected gaussian, cog or steger)");
+}
+
+const char* LineMethodName(LineMethod method) {
+  switch (method) {
+    case LineMethod::kGaussianFit: return "gaussian";
+    case LineMethod::kCenterOfGravity: return "cog";
+    case LineMethod::kSteger: return "steger";
+  }
+  return "unknown";
 }
 
 // A horizontal line's picture turned into a vertical line's: rows and columns swapped.
@@ -145,10 +189,13 @@ std::vector<LineSample> ExtractLaserLine(const Image8& picture, PixelFormat form
   const SiteRange sites = SitesOf(picture, layout, options.roi);
   const int half = std::max(1, options.window_half_width_px / layout.spacing_px);
 
+  const int row_step = layout.bayer ? 2 : 1;
+  const SiteGrid grid{&picture, layout, row_step, (rows.begin + row_step - 1) / row_step, (rows.end - 1) / row_step,
+                      sites};
   std::vector<std::optional<LineSample>> found(picture.height);
   for (int v = rows.begin; v < rows.end; ++v) {
     if (layout.bayer && v % 2) continue;  // no red sites: from its neighbours below
-    found[v] = FindInRow(picture.row(v), layout, sites.begin, sites.end, options, half);
+    found[v] = FindInRow(grid, v, options, half);
   }
   return CollectRows(found, rows, layout, options);
 }

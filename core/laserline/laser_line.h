@@ -1,12 +1,19 @@
 #pragma once
 // Sub-pixel laser line extraction: for every image row, where the laser line crosses it.
 // The line runs roughly along the image columns (the laser plane turns about an axis parallel
-// to the camera's vertical). Two methods share one set of rules (docs/BENCHMARKS.md has their
+// to the camera's vertical). Three methods share one set of rules (docs/BENCHMARKS.md has their
 // accuracy on the simulated rig):
 //   - kGaussianFit (the default, the one scans use): the log-parabola through the peak and its
 //     two neighbours, exact for a sampled Gaussian profile, so it has almost no "pixel
 //     locking" even when the line is only ~2 px wide;
-//   - kCenterOfGravity: the centre of gravity in a window around the peak.
+//   - kCenterOfGravity: the centre of gravity in a window around the peak;
+//   - kSteger: Steger's ridge detector (steger_ridge.h): the Hessian of the picture smoothed by
+//     a 2D Gaussian of steger_sigma_sites gives the line's normal, and the centre is where the
+//     ridge crosses the row, so curved and slanted lines are followed in 2D. It takes rules 1-6
+//     and 8 like the others; of rule 7 the width range and min_width_sites (its width is the
+//     row's: the normal width / |cos| of the slant), not the Gaussian fit's wide-line rule; and
+//     its window must lie inside the region (steger_ridge.h), so the region's first and last
+//     3 sigma site rows have no Steger samples.
 // A red laser is read on the red sites of a Bayer RG8 mosaic (no demosaicing: the green and
 // blue sites see a red laser only faintly), on every pixel of a Mono8 picture, or on the red
 // channel of an RGB8 picture.
@@ -47,7 +54,13 @@ namespace colorscan::core {
 enum class LineMethod {
   kGaussianFit,      // log-parabola through the peak and its neighbours (default)
   kCenterOfGravity,  // centre of gravity in the window
+  kSteger,           // Steger's ridge detector (Hessian of the smoothed picture)
 };
+
+// "gaussian", "cog", "steger" (for the command line and rig files); throws InputError naming
+// the known ones for anything else.
+LineMethod LineMethodFromName(const std::string& name);
+const char* LineMethodName(LineMethod method);
 
 // How the laser line runs in the picture (per rig: it depends on how the laser turns).
 enum class LineOrientation {
@@ -84,6 +97,12 @@ struct LaserLineOptions {
   // takes, in site spacings (2 px on Bayer, 1 px on mono).
   double min_width_sites = 0.45;
   double gaussian_max_width_sites = 0.75;
+  // kSteger: the standard deviation of its 2D smoothing, in site spacings (0.5..5). Its bias
+  // over the sub-pixel phase falls as it grows (the sampled line's alias is smoothed away: on
+  // Bayer red sites, a sigma 1.2 px line has +-0.04 px at 1, +-0.012 px at 2), while the rows
+  // it needs inside the region (3 sigma above and below) and its error on lines that bend and
+  // change brightness along their length grow: on the simulated rig 1 is best (BENCHMARKS.md).
+  double steger_sigma_sites = 1.0;
   // Bayer odd rows: the two neighbouring centres must agree this well, in pixels (> 0).
   double max_row_jump_px = 2.0;
   // Samples whose quality is below this are dropped (0..1).
@@ -101,6 +120,7 @@ struct LineSample {
   float peak_dn = 0;     // peak above background
   float width_px = 0;    // standard deviation of the profile
   float quality = 0;     // 0..1, higher is better: signal strength and profile shape
+  bool saturated = false;  // a site of the window was saturated (rule 6: kept, quality halved)
 };
 
 // One sample per row where a line was found, in increasing row order. Throws InputError for

@@ -71,6 +71,7 @@ std::optional<LineSample> ReferenceRow(const std::vector<double>& x, int first_s
   s.peak_dn = float(height);
   s.width_px = float(width_px);
   s.quality = float(LineQuality(height, saturated > 0, options));
+  s.saturated = saturated > 0;
   if (s.quality < options.min_quality) return std::nullopt;
   return s;
 }
@@ -81,6 +82,8 @@ std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, PixelFo
                                                   const LaserLineOptions& options) {
   if (const std::string problem = options.Validate(); !problem.empty())
     throw InputError("laser line options: " + problem);
+  if (options.method == LineMethod::kSteger)  // steger_ridge.cc is plain code itself
+    throw InputError("the reference implementation covers the gaussian and cog methods, not steger");
   if (options.orientation == LineOrientation::kHorizontal) {  // search the columns as rows
     Image8 turned(picture.height, picture.width, picture.channels);
     for (int v = 0; v < picture.height; ++v)

@@ -51,6 +51,7 @@ std::optional<LineSample> Between(const std::optional<LineSample>& above, const 
   s.peak_dn = 0.5f * (above->peak_dn + below->peak_dn);
   s.width_px = 0.5f * (above->width_px + below->width_px);
   s.quality = std::min(above->quality, below->quality);
+  s.saturated = above->saturated || below->saturated;
   return s;
 }
 

@@ -72,6 +72,97 @@ TEST(LaserLine, GaussianFitHasNoPixelLockingOnBayerRedSites) {
   EXPECT_GT(cog_hi - cog_lo, 0.03);
 }
 
+// A line given by its normal distance: a Gaussian of `sigma_px` across the curve, where
+// `distance(u, v)` is the signed distance of the pixel centre to the curve (a point sample of
+// the profile; the pixel integration of a slanted line is not separable).
+template <typename Distance>
+Image8 RidgePicture(int width, int height, Distance distance, double sigma_px, double peak_dn, double background_dn) {
+  Image8 image(width, height, 1);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const double d = distance(u, v);
+      image.row(v)[u] = std::uint8_t(std::lround(std::min(255.0, background_dn + peak_dn * std::exp(-0.5 * d * d / (sigma_px * sigma_px)))));
+    }
+  return image;
+}
+
+// Steger's detector on a line slanted 50 degrees from the columns: its row profile is
+// 1 / cos 50 = 1.56 times wider than its normal one; the centre where it crosses each row and
+// the row width must come out right.
+TEST(LaserLine, StegerFindsTheCentresOfASlantedLine) {
+  const double angle = 50 * M_PI / 180, u0 = 100;
+  const auto distance = [&](int u, int v) { return (u - u0 - std::tan(angle) * v) * std::cos(angle); };
+  const Image8 picture = RidgePicture(400, 120, distance, 1.5, 180, 6);
+  LaserLineOptions steger;
+  steger.method = LineMethod::kSteger;
+  const auto samples = ExtractLaserLine(picture, PixelFormat::kMono8, steger);
+  ASSERT_EQ(samples.size(), 120u - 2 * 3);  // 3 sigma rows at the top and bottom have none
+  for (const LineSample& s : samples) {
+    EXPECT_NEAR(s.u_px, u0 + std::tan(angle) * s.row, 0.03) << "row " << s.row;
+    // The width reads about 10 % low here: the row background (rule 4) is taken 6 px from the
+    // peak, still on this wide row profile's flank.
+    EXPECT_NEAR(s.width_px, 1.5 / std::cos(angle), 0.3) << "row " << s.row;
+  }
+}
+
+// A curved line (an arc of radius 150 px), the case Steger's detector is for: every row's
+// crossing within 0.05 px.
+TEST(LaserLine, StegerFollowsACurvedLine) {
+  const double cu = -20, cv = 60, radius = 150;
+  const auto distance = [&](int u, int v) { return std::hypot(u - cu, v - cv) - radius; };
+  const Image8 picture = RidgePicture(300, 120, distance, 1.2, 200, 5);
+  LaserLineOptions steger;
+  steger.method = LineMethod::kSteger;
+  const auto samples = ExtractLaserLine(picture, PixelFormat::kMono8, steger);
+  ASSERT_EQ(samples.size(), 120u - 2 * 3);
+  for (const LineSample& s : samples) {
+    const double exact = cu + std::sqrt(radius * radius - (s.row - cv) * (s.row - cv));
+    EXPECT_NEAR(s.u_px, exact, 0.05) << "row " << s.row;
+  }
+}
+
+// On the red sites of a Bayer mosaic, with noise-free 8-bit pixel-integrated lines swept over
+// two site periods (as GaussianFitHasNoPixelLockingOnBayerRedSites): Steger's S-curve comes
+// from the sampled line's alias, which a wider smoothing takes away (laser_line.h): at 2 site
+// spacings it is within 0.03 px peak to peak, at the default 1 it is larger.
+TEST(LaserLine, StegerPixelLockingFallsWithItsSmoothing) {
+  const int rows = 200;
+  const auto center = [](int v) { return 300.0 + 2.0 * v / rows; };
+  const Image8 picture = LinePicture(640, rows, center, 1.2, 200, 4);
+  const auto s_curve = [&](double sigma_sites) {
+    LaserLineOptions steger;
+    steger.method = LineMethod::kSteger;
+    steger.steger_sigma_sites = sigma_sites;
+    const auto samples = ExtractLaserLine(picture, PixelFormat::kBayerRG8, steger);
+    // 3 sigma red rows (6 sigma px) at the top and bottom have none.
+    EXPECT_GE(samples.size(), std::size_t(rows - 2 * 6 * sigma_sites - 1));
+    double lo = 1e9, hi = -1e9;
+    for (const LineSample& s : samples) {
+      if (s.row % 2) continue;  // the red rows: measured, not interpolated
+      const double e = s.u_px - center(s.row);
+      lo = std::min(lo, e), hi = std::max(hi, e);
+    }
+    return hi - lo;
+  };
+  const double at_default = s_curve(1.0), at_two = s_curve(2.0);
+  EXPECT_LT(at_two, 0.03);
+  EXPECT_GT(at_default, at_two);
+}
+
+TEST(LaserLine, MethodsAreNamedForTheCommandLine) {
+  for (LineMethod m : {LineMethod::kGaussianFit, LineMethod::kCenterOfGravity, LineMethod::kSteger})
+    EXPECT_EQ(LineMethodFromName(LineMethodName(m)), m);
+  try {
+    LineMethodFromName("hessian");
+    ADD_FAILURE() << "an unknown name was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("steger"), std::string::npos) << e.what();
+  }
+  LaserLineOptions bad;
+  bad.steger_sigma_sites = 0.1;
+  EXPECT_NE(bad.Validate().find("steger_sigma_sites"), std::string::npos);
+}
+
 TEST(LaserLine, RegionOfInterestLimitsTheSearch) {
   const Image8 picture = LinePicture(256, 40, [](int) { return 100.3; }, 1.0, 150, 5);
   LaserLineOptions options;
