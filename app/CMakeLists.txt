@@ -26,3 +26,5 @@ target_sources(colorscan_app PRIVATE merge/merge_accuracy.cc merge/merge_job.cc)
 # The merge's evaluation (app/merge/merge_accuracy.cc) runs its nearest-point queries in parallel.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(colorscan_app PRIVATE OpenMP::OpenMP_CXX)
+# Laser exposure control in a scan (issue 4).
+target_sources(colorscan_app PRIVATE scan/laser_exposure_control.cc)

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "app/project/raw_frame_file.h"
+#include "app/scan/laser_exposure_control.h"
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
 #include "core/io/ply.h"
@@ -100,6 +101,7 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
   if (options.on_color_picture) options.on_color_picture(color);
 
   rig.filter->MoveTo(hw::Filter::Position::kClosed);
+  LaserExposureControl exposure(rig, options.laser_exposure);  // the color picture's exposure back at the end
   const int stride = std::max(1, options.step_stride);
   const int total = (rig.sweep.step_count + stride - 1) / stride;
   // The second step: filter closed, one laser picture per stepper step.
@@ -111,10 +113,13 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
     const int step = rig.sweep.first_step + i * stride;
     watchdog.Kick();
     rig.laser_stepper->MoveTo(step);
-    hw::Picture picture = GrabLaserPicture(rig, options, watchdog, reconnects_left);
-    if (options.dark_pictures)
-      SubtractDark(picture.image, GrabWithRetries(rig, options, watchdog, reconnects_left).image);
-    pipeline.AddLaserPicture(step, picture.image, picture.format);
+    const auto grab = [&] {
+      hw::Picture picture = GrabLaserPicture(rig, options, watchdog, reconnects_left);
+      if (options.dark_pictures)
+        SubtractDark(picture.image, GrabWithRetries(rig, options, watchdog, reconnects_left).image);
+      return picture;
+    };
+    const hw::Picture picture = exposure.TakeStep(step, grab, pipeline);
     if (options.on_laser_picture) options.on_laser_picture(step, picture);
     if (options.on_step) options.on_step(pipeline.frame(), step);
     progress.Report("laser sweep", std::size_t(i + 1), std::size_t(total));

@@ -31,6 +31,8 @@ struct FrameScanOptions {
   // After each laser picture, a dark one (laser off, filter still closed) subtracted from it:
   // ambient light that passes the filter is removed, at twice the pictures per step.
   bool dark_pictures = false;
+  // The laser pictures' exposure: fixed, auto or several merged per step (laser_exposure_control.h).
+  core::LaserExposurePlan laser_exposure;
   // Pause and resume between steps (the laser is off while paused); cancel stays with Progress.
   std::shared_ptr<std::atomic<bool>> pause_requested;
   // Called after each laser step with the frame so far, so a 3D view can grow live.

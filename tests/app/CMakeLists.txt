@@ -45,3 +45,5 @@ target_link_libraries(test_merge_end_to_end PRIVATE nlohmann_json::nlohmann_json
 colorscan_test(test_merge_cli SOURCES test_merge_cli.cc LIBS colorscan_core LABELS cli)
 target_compile_definitions(test_merge_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_merge_cli colorscan-cli)
+# Laser exposure control in a scan (issue 4): three frames on the simulated rig.
+colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
