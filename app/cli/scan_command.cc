@@ -26,7 +26,19 @@ struct ScanArguments {
   bool quiet = false;
   bool keep_raw = false;
   std::string resume;  // a project folder to carry on
+  std::string line_method = "gaussian";
+  std::string laser_exposure = "fixed";
+  std::vector<double> exposure_factors = {1, 4};
 };
+
+// The laser line method and the laser exposure control of `scan` (issue 4).
+void ApplyLineOptions(const ScanArguments& a, FrameScanOptions& frame) {
+  frame.pipeline.line.method = core::LineMethodFromName(a.line_method);
+  frame.laser_exposure.mode = core::ExposureModeFromName(a.laser_exposure);
+  frame.laser_exposure.multi_factors = a.exposure_factors;
+  if (const std::string problem = frame.laser_exposure.Validate(); !problem.empty())
+    throw core::InputError("--laser-exposure-factors: " + problem);
+}
 
 int ReportScan(const ScanResult& result, const std::string& dir) {
   std::size_t points = 0;
@@ -78,6 +90,8 @@ int RunScan(const ScanArguments& a) {
     throw core::InputError("--calibration " + a.calibration + ": it has no laser calibration yet (run calibrate laser)");
   if (!a.object.empty() && !std::filesystem::exists(a.object))
     throw core::InputError("--object " + a.object + ": no such file");
+  FrameScanOptions frame;
+  ApplyLineOptions(a, frame);
   if (std::filesystem::exists(a.out) && !std::filesystem::is_empty(a.out) && !a.force)
     throw core::InputError("--out " + a.out + ": the folder exists and is not empty (give --force to write into it)");
   hw::Rig rig = hw::OpenRig(a.rig, {a.object, a.seed});
@@ -100,6 +114,7 @@ int RunScan(const ScanArguments& a) {
   ScanOptions options;
   options.frames = a.frames;
   options.project_dir = a.out;
+  options.frame = frame;
   options.frame.step_stride = a.stride;
   // The object by absolute path, so `scan --resume` finds it from any folder.
   const std::string object = a.object.empty() ? "" : std::filesystem::absolute(a.object).string();
@@ -123,10 +138,22 @@ void AddScanCommand(CLI::App& app, Runner& run) {
   scan->add_option("--seed", args->seed, "simulated rigs: noise and object placement")->capture_default_str();
   scan->add_option("--out", args->out, "the project folder to write (required unless --resume)");
   scan->add_flag("--keep-raw", args->keep_raw, "keep the raw pictures (about 3 MB a frame, docs/project-format.md) for `reprocess`");
+  scan->add_option("--line-method", args->line_method, "laser line extraction: gaussian (log-parabola fit), cog (centre of gravity) or steger (ridge detector)")
+      ->check(CLI::IsMember({"gaussian", "cog", "steger"}))
+      ->capture_default_str();
+  scan->add_option("--laser-exposure", args->laser_exposure,
+                   "laser pictures' exposure: fixed (the camera's), auto (set per step from the line's peaks) or multi (several per step, merged)")
+      ->check(CLI::IsMember({"fixed", "auto", "multi"}))
+      ->capture_default_str();
+  scan->add_option("--laser-exposure-factors", args->exposure_factors,
+                   "--laser-exposure multi: the exposures of a step as multiples of the auto exposure")
+      ->delimiter(',')
+      ->capture_default_str();
   CLI::Option* resume =
       scan->add_option("--resume", args->resume, "carry on an interrupted scan of this project with its own settings");
   // A resume takes every setting from the project: giving one again would be ignored, so it is refused.
-  for (const char* name : {"--out", "--rig", "--object", "--calibration", "--frames", "--stride", "--seed", "--keep-raw"})
+  for (const char* name : {"--out", "--rig", "--object", "--calibration", "--frames", "--stride", "--seed", "--keep-raw", "--line-method",
+                           "--laser-exposure", "--laser-exposure-factors"})
     resume->excludes(scan->get_option(name));
   scan->add_flag("--force", args->force, "write into an existing, non-empty --out folder");
   scan->add_flag("--quiet", args->quiet, "no progress bar");

@@ -120,6 +120,27 @@ TEST_F(Cli, ScannedFramesCarryNormalsCurvatureAndFaces) {
   for (float c : frame.curvature) EXPECT_TRUE(c >= 0 && c <= 1.f / 3 + 1e-5f);
 }
 
+// Issue 4: the line method and the laser exposure control are chosen on the command line; bad
+// values exit 2 naming the option before anything is created.
+TEST_F(Cli, LineMethodAndLaserExposureAreChosenOnTheCommandLine) {
+  CliRun r = RunCli("scan --rig sim:ideal --line-method hessian --out " + Path("p"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--line-method"), std::string::npos) << r.err;
+  r = RunCli("scan --rig sim:ideal --laser-exposure multi --laser-exposure-factors 0 --out " + Path("p"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--laser-exposure-factors"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(Path("p")));
+  const CliRun plain = RunCli("scan --rig sim:ideal --stride 16 --quiet --out " + Path("gaussian"));
+  const CliRun steger = RunCli("scan --rig sim:ideal --stride 16 --quiet --line-method steger --laser-exposure multi "
+                               "--laser-exposure-factors 1,4 --out " + Path("steger"));
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  ASSERT_EQ(steger.exit_code, 0) << steger.err;
+  const std::size_t plain_points = colorscan::core::ReadPly(Path("gaussian/frames/frame_000.ply")).size();
+  const std::size_t steger_points = colorscan::core::ReadPly(Path("steger/frames/frame_000.ply")).size();
+  EXPECT_GT(steger_points, 3000u);
+  EXPECT_NE(steger_points, plain_points);  // the options took effect
+}
+
 TEST_F(Cli, InterruptStopsCleanlyWith130AndKeepsTheProjectReadable) {
   // SIGINT once the first frame is on disk, mid-way through a 20-frame scan.
   const std::string command = std::string("exec ") + COLORSCAN_CLI + " scan --rig sim --frames 20 --stride 4 --quiet --out " +
