@@ -29,3 +29,5 @@ target_link_libraries(colorscan_app PRIVATE OpenMP::OpenMP_CXX)
 # `colorscan-cli support-bundle` (docs/reliability.md).
 target_sources(colorscan_app PRIVATE support/support_bundle.cc)
 set_source_files_properties(support/support_bundle.cc PROPERTIES COMPILE_DEFINITIONS COLORSCAN_VERSION="${PROJECT_VERSION}")
+# Laser exposure control in a scan (issue 4).
+target_sources(colorscan_app PRIVATE scan/laser_exposure_control.cc)

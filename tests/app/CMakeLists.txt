@@ -67,3 +67,5 @@ add_dependencies(test_support_bundle colorscan-cli)
 colorscan_test(test_bad_input SOURCES test_bad_input.cc LIBS colorscan_core LABELS cli ONE_PROCESS)
 target_compile_definitions(test_bad_input PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_bad_input colorscan-cli)
+# Laser exposure control in a scan (issue 4): three frames on the simulated rig.
+colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
