@@ -174,6 +174,44 @@ TEST(RotatingPlane, FittedOverAllStepsFromAGuessOfAFewPlanes) {
   }
 }
 
+// One line per placement on the planes of a known rotating model: two placements whose lines
+// lie 30 mm apart fix each step's plane; lines of two placements that are the same line do not.
+TEST(LaserPlanes, LinesOfTwoPlacementsFixAStepsPlaneWhereOneLineCannot) {
+  RotatingPlaneModel truth;
+  truth.axis_point_mm = {170, 450, 220};
+  truth.axis_dir = Eigen::Vector3d(-0.3, -0.3, 0.9).normalized();
+  const Eigen::Vector3d n0 = truth.axis_dir.cross(Eigen::Vector3d(-0.3, -0.95, 0)).normalized();
+  truth.plane_at_zero << n0, -n0.dot(truth.axis_point_mm);
+  truth.step_deg = 0.05625;
+  const auto line = [&](int step, double from_axis_mm) {
+    const Eigen::Vector4d plane = truth.PlaneAtStep(step);
+    const Eigen::Vector3d along = plane.head<3>().cross(truth.axis_dir).normalized();
+    std::vector<Eigen::Vector3d> points;
+    for (int i = 0; i < 60; ++i) points.push_back(truth.axis_point_mm + from_axis_mm * along + (i - 30) * truth.axis_dir);
+    return points;
+  };
+  std::vector<TargetLaserPoints> sweep;
+  for (int k = 0; k < 20; ++k) {
+    TargetLaserPoints first, second;
+    first.step = second.step = k;
+    second.placement = 1;
+    first.on_a_mm = line(k, 400);
+    second.on_b_mm = line(k, k == 7 ? 400 : 430);  // step 7: both placements saw the same line
+    sweep.push_back(first);
+    sweep.push_back(second);
+  }
+  const LaserPlaneCalibrationResult r = CalibrateLaserPlanes(sweep);
+  ASSERT_EQ(r.per_step.size(), 19u);
+  for (const auto& p : r.per_step) {
+    EXPECT_NE(p.step, 7);
+    EXPECT_EQ(p.lines, 2);
+    EXPECT_FALSE(p.crosses_both);  // each placement saw one plate only
+    const Eigen::Vector4d t = truth.PlaneAtStep(p.step);
+    EXPECT_NEAR(std::abs(p.plane.head<3>().dot(t.head<3>())), 1.0, 1e-12) << p.step;
+    EXPECT_NEAR(std::abs(p.plane[3]), std::abs(t[3]), 1e-6) << p.step;
+  }
+}
+
 TEST(CalibrationFile, CameraOnlyFilesRoundTripAndNewerVersionsAreNamed) {
   Calibration cal;
   cal.camera.width_px = 1280, cal.camera.height_px = 1024;
