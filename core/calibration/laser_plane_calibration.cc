@@ -60,15 +60,21 @@ std::vector<const std::vector<Eigen::Vector3d>*> StepLines(const std::vector<con
   return lines;
 }
 
+// The points' scatter matrix about their centroid.
+Eigen::Matrix3d Scatter(const std::vector<Eigen::Vector3d>& points, Eigen::Vector3d* centroid) {
+  *centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : points) *centroid += p;
+  *centroid /= double(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) scatter += (p - *centroid) * (p - *centroid).transpose();
+  return scatter;
+}
+
 // RMS spread of the points across their main direction, within their plane: zero for points
 // on one line, which cannot fix a plane.
 double CrossSpread(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : points) centroid += p;
-  centroid /= double(points.size());
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) scatter += (p - centroid) * (p - centroid).transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(scatter);
+  Eigen::Vector3d centroid;
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Scatter(points, &centroid));
   return std::sqrt(std::max(0.0, svd.singularValues()[1]) / double(points.size()));
 }
 
@@ -164,12 +170,8 @@ std::string LaserPlaneCalibrationOptions::Validate() const {
 }
 
 Eigen::Vector4d FitPlaneTls(const std::vector<Eigen::Vector3d>& points, double* rms_mm) {
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : points) centroid += p;
-  centroid /= double(points.size());
-  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) scatter += (p - centroid) * (p - centroid).transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(scatter, Eigen::ComputeFullU);
+  Eigen::Vector3d centroid;
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Scatter(points, &centroid), Eigen::ComputeFullU);
   const Eigen::Vector3d normal = svd.matrixU().col(2);
   if (rms_mm) *rms_mm = std::sqrt(std::max(0.0, svd.singularValues()[2]) / double(points.size()));
   return {normal.x(), normal.y(), normal.z(), -normal.dot(centroid)};
@@ -225,7 +227,7 @@ LaserPlaneCalibrationResult CalibrateLaserPlanes(const std::vector<TargetLaserPo
                        " step(s) have lines that fix a plane; at least 2 are needed (is the target where the sweep "
                        "crosses its edge? sweep it at more placements)");
 
-  // Held-out steps: every Nth crossing step, never the first or last (they need neighbours).
+  // Held-out steps: every Nth step with a plane, never the first or last (they need neighbours).
   std::vector<int> held_out;
   for (std::size_t i = 1; i + 1 < result.per_step.size(); ++i)
     if (i % o.holdout_every == 1) held_out.push_back(result.per_step[i].step);
