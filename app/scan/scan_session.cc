@@ -205,7 +205,10 @@ ScanResult ScanProject(hw::Rig& rig, const core::Calibration& calibration, const
         break;
       }
     } catch (const std::exception& e) {
-      throw FrameFailedError("frame " + std::to_string(index) + " failed: " + e.what() + ". The laser is off; the " +
+      // Said only as the laser itself reports it: its guard may have failed to switch it off.
+      const std::string laser = rig.laser->IsOn() ? "THE LASER MAY STILL BE ON: switch it off at its key"
+                                                  : "The laser is off";
+      throw FrameFailedError("frame " + std::to_string(index) + " failed: " + e.what() + ". " + laser + "; the " +
                              std::to_string(result.manifest.frames.size()) + " completed frame(s) are kept in " + dir);
     }
   }

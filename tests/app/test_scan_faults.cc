@@ -34,6 +34,9 @@ struct FaultCase {
   const char* message;  // part of the failure's message (what happened)
 };
 
+// Test names show the fault spec, not the struct's bytes.
+void PrintTo(const FaultCase& c, std::ostream* os) { *os << c.faults; }
+
 std::string LastLine(const std::string& path) {
   std::ifstream in(path);
   std::string line, last;
