@@ -73,13 +73,15 @@ TEST(Speckle, PixelsWithoutLaserLightAreLeftAlone) {
 
 // A quarter of the default sweep (every 4th step) of the built-in object with the true
 // calibration, points against the true surface.
-double ScanRmsMm(bool speckle, double* limit_mm) {
+double ScanRmsMm(bool speckle, double* limit_mm, const core::LaserLineOptions& line = {}) {
   SimRigConfig rig = SimRigByName("sim:ideal");
   rig.speckle = speckle;
   SimWorld world(rig, MakeFigurine(), 1);
   world.PlaceObjectForFrame(0);
   world.SetFilterClosed(true);
-  core::FramePipeline pipeline(world.true_calibration(), rig.stepper.first_step, rig.stepper.step_count);
+  core::FramePipelineOptions options;
+  options.line = line;
+  core::FramePipeline pipeline(world.true_calibration(), rig.stepper.first_step, rig.stepper.step_count, options);
   for (int step = rig.stepper.first_step; step < rig.stepper.first_step + rig.stepper.step_count; step += 4) {
     world.SetLaserStep(step);
     world.SetLaserOn(true);
@@ -105,6 +107,19 @@ TEST(Speckle, ScannedPointsStayWithinTheSpeckleLimit) {
               limit_mm, with / limit_mm);
   EXPECT_LE(with, 1.2 * limit_mm);
   EXPECT_GT(with, 3 * without);
+}
+
+// The other line methods under speckle, for the record (docs/accuracy.md).
+TEST(Speckle, EachLineMethodUnderSpeckle) {
+  double limit_mm = 0;
+  for (core::LineMethod method : {core::LineMethod::kCenterOfGravity, core::LineMethod::kSteger}) {
+    core::LaserLineOptions line;
+    line.method = method;
+    const double with = ScanRmsMm(true, &limit_mm, line);
+    std::printf("%s: surface RMS with speckle %.4f mm, limit %.4f mm (ratio %.2f)\n", core::LineMethodName(method), with,
+                limit_mm, with / limit_mm);
+    EXPECT_LE(with, 1.5 * limit_mm);
+  }
 }
 
 TEST(Speckle, GroundTruthRecordsTheLimit) {
