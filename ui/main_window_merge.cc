@@ -26,15 +26,14 @@ void MainWindow::CreateMergeDock(QDockWidget* tab_with) {
   connect(merge_panel_, &MergePanel::posesFound, this, [this](const SharedMergeResult& result, const QVector<int>& frames) {
     measure_tool_->Clear();
     merge_animation_->Start(result, frames);
+    view_panel_->CloudChanged();                 // the frames' shadings and bounds, once
+    view_panel_->SetShading(Shading::kFrame);    // each frame in its own color while they move
     statusBar()->showMessage(tr("Frames placed: moving them into place while the model is fused..."));
   });
-  connect(merge_animation_, &MergeAnimation::stepShown, view_panel_, &ViewPanel::CloudChanged);
   // The merged model comes once the frames have been seen moving all the way into place.
   connect(merge_panel_, &MergePanel::merged, this, [this](const QString& model_path) {
     auto show_model = [this, model_path] {
-      CloudStyle style = cloud_view_->style();
-      style.shading = Shading::kColor;  // the merged model in its measured colors
-      cloud_view_->SetStyle(style);
+      view_panel_->SetShading(Shading::kColor);  // the merged model in its measured colors
       OpenFileInBackground(model_path);
     };
     if (!merge_animation_->running()) return show_model();

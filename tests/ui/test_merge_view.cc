@@ -1,4 +1,4 @@
-// GUI tests of the merge view on a small simulated scan (3 upright frames, a coarse sweep):
+// GUI tests of the merge view on a small simulated scan (3 upright frames, every 2nd step):
 // the checked frames are merged on a worker thread while the window watches (each frame's
 // state, the frames drawn moving from where they were scanned to where they were placed, the
 // progress and the current error), the merged model is written and shown; leaving a frame
@@ -11,6 +11,7 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDockWidget>
 #include <QFile>
 #include <QLabel>
 #include <QListWidget>
@@ -56,7 +57,7 @@ class MergeViewTest : public ::testing::Test {
     app::ScanOptions scan;
     scan.frames = kFrames;
     scan.project_dir = *root_ + "/template";
-    scan.frame.step_stride = 4;
+    scan.frame.step_stride = 2;  // at 4 the lines are too far apart for frames 47 degrees apart to register
     app::PrepareOutputDirectory(scan.project_dir, false);
     core::SilentProgress progress;
     app::ScanProject(rig, rig.simulation->true_calibration(), "sim", "simulator truth", scan, progress);
@@ -99,8 +100,10 @@ TEST_F(MergeViewTest, MergesTheCheckedFramesWatchingThemMoveIntoPlaceThenShowsTh
     const auto& frames = window_->cloud_view().frame_of_point();
     const auto it = std::find(frames.begin(), frames.end(), 1);
     if (it != frames.end()) frame_1_point.push_back(window_->cloud_view().cloud().positions_mm[std::size_t(it - frames.begin())]);
+    if (step == 1) EXPECT_EQ(window_->cloud_view().style().shading, Shading::kFrame);  // frames told apart
     if (step == MergeAnimation::kSteps / 2) SaveWindowShot(*window_, "gui_merge_moving");
   });
+  window_->findChild<QDockWidget*>("merge_dock")->raise();  // (for the screenshots)
   QTest::mouseClick(MergeButton(), Qt::LeftButton);
   EXPECT_TRUE(panel_->merging());
   EXPECT_FALSE(MergeButton()->isEnabled());
@@ -130,6 +133,7 @@ TEST_F(MergeViewTest, MergesTheCheckedFramesWatchingThemMoveIntoPlaceThenShowsTh
   EXPECT_TRUE(loaded.front().at(0).toBool());
   EXPECT_EQ(window_->cloud_view().point_count(), core::ReadPly(model).size());
   EXPECT_TRUE(window_->cloud_view().frame_of_point().empty());  // one model, no frames
+  EXPECT_EQ(window_->cloud_view().style().shading, Shading::kColor);
   WaitFor([this] { return window_->viewport()->progressive_complete(); }, 10000);
   SaveWindowShot(*window_, "gui_merge_done");
 

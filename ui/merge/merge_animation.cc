@@ -68,11 +68,6 @@ void MergeAnimation::ShowStep() {
   core::PointCloud placed = PlaceFrames(*result_, frames_, t, &frame_of_point);
   // The camera is fitted once, to the frames as scanned; then it stays for the move.
   view_->Show(placed, ShowOptions{.fit_camera = steps_shown_ == 0, .frame_of_point = std::move(frame_of_point)});
-  if (steps_shown_ == 0) {
-    CloudStyle style = view_->style();
-    style.shading = Shading::kFrame;  // each frame in its own color while they move
-    view_->SetStyle(style);
-  }
   emit stepShown(steps_shown_);
   if (++steps_shown_ > kSteps) {
     Stop();

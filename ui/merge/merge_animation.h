@@ -1,6 +1,6 @@
 #pragma once
 // The merge, watched in the 3D view: once the registration has found the frames' poses, each
-// frame is drawn in its own color moving in a few steps from where it was scanned (the rig's
+// frame is drawn (in per-frame shading, which the main window chooses) moving in a few steps from where it was scanned (the rig's
 // world frame) to where the registration placed it (model_from_frame): rotations slerped,
 // translations lerped. Frames that were not placed stay where they were scanned.
 

@@ -242,6 +242,7 @@ void MergePanel::OnFinished() {
   }
   progress_->setRange(0, 1);
   progress_->setValue(1);
+  stage_->setText(tr("done"));
   const QString model = QString::fromStdString(result.model_path);
   const QString problem = QString::fromStdString(result.registration.message);
   ShowStatus(problem.isEmpty() ? tr("Merged into %1 (%2 points).").arg(model).arg(result.model_points)

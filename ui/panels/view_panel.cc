@@ -123,6 +123,11 @@ void ViewPanel::CloudChanged() {
   ApplyClip();
 }
 
+void ViewPanel::SetShading(Shading shading) {
+  if (!cloud_->HasShading(shading)) return;
+  shading_->setCurrentIndex(shading_->findData(static_cast<int>(shading)));
+}
+
 void ViewPanel::SetClipEnabled(bool enabled) { clip_enabled_->setChecked(enabled); }
 
 void ViewPanel::SetClipRange(int axis, double min_mm, double max_mm) {

@@ -15,6 +15,7 @@ class QLabel;
 namespace colorscan::ui {
 
 class CloudView;
+enum class Shading;  // ui/viewport/cloud_view.h
 class SceneOverlay;
 class VtkViewport;
 
@@ -30,6 +31,8 @@ class ViewPanel : public QWidget {
   void SetClipEnabled(bool enabled);
   void SetClipRange(int axis, double min_mm, double max_mm);
   void SetMeasureText(const QString& text);
+  // Chooses the shading (as the user would in the list); one the cloud cannot show is ignored.
+  void SetShading(Shading shading);
 
  signals:
   // The user asked to keep only the points inside the box.
