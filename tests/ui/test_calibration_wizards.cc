@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <QAction>
 #include <QCheckBox>
 #include <QFile>
 #include <QLabel>
@@ -103,6 +104,27 @@ class CalibrationWizardTest : public ::testing::Test {
 };
 
 core::Calibration* CalibrationWizardTest::truth_ = nullptr;
+
+TEST_F(CalibrationWizardTest, TheCalibrateMenuOpensEachWizardOnce) {
+  auto* camera_action = window_->findChild<QAction*>("calibrate_camera_action");
+  auto* laser_action = window_->findChild<QAction*>("calibrate_laser_action");
+  ASSERT_NE(camera_action, nullptr);
+  ASSERT_NE(laser_action, nullptr);
+  camera_action->trigger();
+  camera_action->trigger();  // raises the open one
+  laser_action->trigger();
+  ASSERT_EQ(window_->findChildren<CameraCalibrationWizard*>().size(), 1);
+  ASSERT_EQ(window_->findChildren<LaserCalibrationWizard*>().size(), 1);
+  auto* camera = window_->findChild<CameraCalibrationWizard*>();
+  auto* laser = window_->findChild<LaserCalibrationWizard*>();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(camera));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(laser));
+  // The first view can be captured: the wizard's engine started on the rig thread.
+  EXPECT_TRUE(WaitFor([&] { return Find<QPushButton>(camera, "capture_view")->isEnabled(); }, 30000));
+  camera->reject();
+  laser->reject();
+  EXPECT_TRUE(WaitFor([this] { return window_->findChildren<QWizard*>().isEmpty(); }, 5000));  // closed and gone
+}
 
 TEST_F(CalibrationWizardTest, CameraWizardRetakesRefusedAndFlaggedViewsAndSavesWithoutOverwriting) {
   CameraCalibrationWizard* wizard = window_->OpenCameraWizard(kViews);
