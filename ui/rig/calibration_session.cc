@@ -37,6 +37,22 @@ ViewReview ToReview(const app::CapturedView& view, int views_accepted) {
   return review;
 }
 
+// Takes the simulated target away whichever way the scope ends: between the wizards' steps
+// the rig shows its object again, so a scan queued meanwhile scans the object, not the target.
+class SimTargetAway {
+ public:
+  explicit SimTargetAway(RigController* controller) : controller_(controller) {}
+  ~SimTargetAway() {
+    hw::Rig* rig = controller_->rig_in_thread();
+    if (rig != nullptr && rig->simulation) rig->simulation->ShowTarget(std::nullopt);
+  }
+  SimTargetAway(const SimTargetAway&) = delete;
+  SimTargetAway& operator=(const SimTargetAway&) = delete;
+
+ private:
+  RigController* controller_;
+};
+
 }  // namespace
 
 // The sweep's progress becomes a queued signal; cancellation comes from Cancel().
@@ -127,11 +143,6 @@ void CalibrationSession::PlaceSimTarget(bool out_of_view) {
   rig.simulation->ShowTarget(placements[next]);
 }
 
-void CalibrationSession::TakeSimTargetAway() {
-  hw::Rig* rig = controller_->rig_in_thread();
-  if (rig != nullptr && rig->simulation) rig->simulation->ShowTarget(std::nullopt);
-}
-
 void CalibrationSession::StartCamera(int min_views) {
   Try(tr("Start camera calibration"), [&] {
     camera_.reset();
@@ -145,6 +156,7 @@ void CalibrationSession::StartCamera(int min_views) {
 
 void CalibrationSession::CaptureView(const QString& name, bool sim_out_of_view) {
   Try(tr("Capture %1").arg(name), [&] {
+    const SimTargetAway away(controller_);
     PlaceSimTarget(sim_out_of_view);
     const app::CapturedView& view = Camera().Capture(Local(name));
     emit viewCaptured(ToReview(view, static_cast<int>(Camera().accepted_views().size())));
@@ -203,6 +215,7 @@ void CalibrationSession::StartLaser(int step_stride) {
 void CalibrationSession::SweepLaser() {
   Try(tr("Laser sweep"), [&] {
     hw::Rig& rig = StartedRig();
+    const SimTargetAway away(controller_);
     // The target stands where the camera calibration's reference view saw it (the world frame).
     if (rig.simulation) rig.simulation->ShowTarget(hw::sim::TargetPlacement{});
     SweepProgress progress(*this);
@@ -226,7 +239,6 @@ void CalibrationSession::SaveLaser(const QString& path) {
 void CalibrationSession::Finish() {
   camera_.reset();
   laser_.reset();
-  TakeSimTargetAway();
 }
 
 }  // namespace colorscan::ui

@@ -86,7 +86,7 @@ class CalibrationSession : public QObject {
   // Sweeping again starts the laser wizard over (StartLaser first).
   void SweepLaser();
   void SaveLaser(const QString& path);
-  // Ends both wizards (the simulated target is taken away).
+  // Ends both wizards. (The simulated target is shown only during a capture or a sweep.)
   void Finish();
 
  signals:
@@ -108,7 +108,6 @@ class CalibrationSession : public QObject {
   void Try(const QString& what, F&& work);
   void EmitViews();
   void PlaceSimTarget(bool out_of_view);
-  void TakeSimTargetAway();
 
   hw::Rig& StartedRig();
   // The started wizards; throw InputError when not started or the rig changed.
