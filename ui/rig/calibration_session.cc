@@ -19,6 +19,8 @@ namespace {
 
 // The simulated rig's camera view placements (as `calibrate --rig sim` uses, up to 12).
 constexpr int kSimPlacements = 12;
+// ... and its laser sweep placements (as `calibrate laser --rig sim` uses by default).
+constexpr int kSimLaserPlacements = 3;
 
 std::string Local(const QString& path) { return QFile::encodeName(path).toStdString(); }
 
@@ -216,12 +218,21 @@ void CalibrationSession::SweepLaser() {
   Try(tr("Laser sweep"), [&] {
     hw::Rig& rig = StartedRig();
     const SimTargetAway away(controller_);
-    // The target stands where the camera calibration's reference view saw it (the world frame).
-    if (rig.simulation) rig.simulation->ShowTarget(hw::sim::TargetPlacement{});
     SweepProgress progress(*this);
-    if (!Laser().Sweep(progress)) {
-      emit sweepCancelled();
-      return;
+    // On a simulated rig the target is swept at the placements `calibrate laser --rig sim`
+    // uses, so that every step's line lies on the plates far apart (docs/calibration.md); on
+    // a real rig the engineer has placed it: one placement per sweep.
+    std::vector<hw::sim::TargetPlacement> placements(1);
+    if (rig.simulation) {
+      placements = app::SimLaserPlacements(core::TwoPlaneTarget{}, rig.simulation->true_calibration().camera_from_world,
+                                           kSimLaserPlacements);
+    }
+    for (const hw::sim::TargetPlacement& placement : placements) {
+      if (rig.simulation) rig.simulation->ShowTarget(placement);
+      if (!Laser().Sweep(progress)) {
+        emit sweepCancelled();
+        return;
+      }
     }
     const core::LaserPlaneCalibrationResult& result = Laser().Fit();
     emit laserFitted(std::make_shared<const core::LaserPlaneCalibrationResult>(result),
