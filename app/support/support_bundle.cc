@@ -125,6 +125,8 @@ std::string DefaultSupportBundleName(const std::string& project_dir) {
 SupportBundleResult WriteSupportBundle(const std::string& project_dir, const std::string& out, bool overwrite) {
   const fs::path project(project_dir);
   if (!fs::is_directory(project)) throw core::InputError("PROJECT " + project_dir + ": no such folder");
+  if (!fs::exists(project / "project.json"))
+    throw core::InputError("PROJECT " + project_dir + ": no project.json (not a colorscan project)");
   const ProjectManifest manifest = ReadManifest(project_dir);  // InputError for a bad project.json
   if (fs::is_directory(out)) throw core::InputError("--out " + out + ": is a folder, expected a .tar.gz file");
   if (fs::exists(out) && !overwrite)

@@ -141,7 +141,7 @@ const BadInput kBadInputs[] = {
     {"reprocess @/no_such_project --calibration @/no_such_cal.json", "no_such_cal.json"},
     {"demo --out @/full", "not empty"},
     {"support-bundle @/no_such_project --out @/b.tar.gz", "no_such_project"},
-    {"support-bundle @/full --out @/b.tar.gz", "project.json"},
+    {"support-bundle @/full --out @/b.tar.gz", "no project.json (not a colorscan project)"},
     {"nosuchcommand", "nosuchcommand"},
 };
 

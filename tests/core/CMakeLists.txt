@@ -26,3 +26,6 @@ colorscan_test(test_registration
   SOURCES test_registration.cc test_fusion.cc
   LIBS colorscan_hardware colorscan_core
   LABELS core)
+# The session log alone (it links only colorscan_log), so it also builds quickly under ThreadSanitizer.
+colorscan_test(test_session_log SOURCES test_session_log.cc LIBS colorscan_log LABELS core)
+target_link_libraries(test_session_log PRIVATE Threads::Threads)
