@@ -47,7 +47,7 @@ target_compile_definitions(test_merge_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:c
 add_dependencies(test_merge_cli colorscan-cli)
 # The soak test (docs/reliability.md): 120 frames scanned, merged in batches, saved, reopened;
 # memory and open files stay flat. Label soak only: `ctest --preset release` excludes it,
-# `ctest --preset soak` runs it (about 15 minutes on a quiet 2-core machine).
+# `ctest --preset soak` runs it (15 minutes measured on the shared, loaded 2-core machine).
 colorscan_test(test_soak SOURCES test_soak.cc LIBS colorscan_app LABELS soak ONE_PROCESS)
 set_tests_properties(test_soak PROPERTIES TIMEOUT 7200)
 # The session log and `colorscan-cli support-bundle`, read back with tar (docs/reliability.md).
