@@ -56,7 +56,7 @@ add_dependencies(test_cli_faults colorscan-cli)
 colorscan_test(test_laser_exits SOURCES test_laser_exits.cc LIBS colorscan_app LABELS app)
 # The soak test (docs/reliability.md): 120 frames scanned, merged in batches, saved, reopened;
 # memory and open files stay flat. Label soak only: `ctest --preset release` excludes it,
-# `ctest --preset soak` runs it (about 15 minutes on a quiet 2-core machine).
+# `ctest --preset soak` runs it (15 minutes measured on the shared, loaded 2-core machine).
 colorscan_test(test_soak SOURCES test_soak.cc LIBS colorscan_app LABELS soak ONE_PROCESS)
 set_tests_properties(test_soak PROPERTIES TIMEOUT 7200)
 # The session log and `colorscan-cli support-bundle`, read back with tar (docs/reliability.md).
