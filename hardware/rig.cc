@@ -17,7 +17,7 @@ namespace {
 
 Rig MakeSimRig(sim::SimRigConfig config, const RigOptions& options) {
   core::TriangleMesh object =
-      options.object_path.empty() ? sim::MakeFigurine() : sim::LoadObjectMesh(options.object_path);
+      options.object_path.empty() ? sim::MakeBuiltinObject(config.object) : sim::LoadObjectMesh(options.object_path);
   auto world = std::make_shared<sim::SimWorld>(std::move(config), std::move(object), options.seed);
   Rig rig;
   rig.name = world->rig().name;

@@ -113,7 +113,9 @@ int RunScan(const ScanArguments& a) {
 void AddScanCommand(CLI::App& app, Runner& run) {
   auto args = std::make_shared<ScanArguments>();
   CLI::App* scan = app.add_subcommand("scan", "Scan frames on a rig into a project folder");
-  scan->add_option("--rig", args->rig, "sim, sim:ideal, or a rig file (.json)")->capture_default_str();
+  scan->add_option("--rig", args->rig,
+                   "sim, sim:ideal (either may end in :pebble or :dark-vase: another built-in object), or a rig file (.json)")
+      ->capture_default_str();
   scan->add_option("--object", args->object, "simulated rigs: a mesh (.ply/.obj) instead of the built-in object");
   scan->add_option("--calibration", args->calibration, "CAL.json (may be left out only for a simulated rig)");
   scan->add_option("--frames", args->frames, "number of frames (the object is turned between them)")

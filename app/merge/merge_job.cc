@@ -46,7 +46,7 @@ void WriteRegistrationJson(const std::string& path, const MergeResult& r) {
   for (const auto& p : r.registration.pairs)
     if (p.fitness > 0)
       pairs.push_back({{"target", p.i}, {"source", p.j}, {"accepted", p.accepted}, {"fitness", p.fitness}, {"rms_mm", p.rms_mm},
-                       {"color_rms", p.color_rms}, {"kept", p.kept},
+                       {"color_rms", p.color_rms}, {"color_agreement", p.color_agreement}, {"kept", p.kept},
                        {"target_from_source", MatrixJson(p.target_from_source.matrix())}});
   nlohmann::json root = {{"format", "colorscan-registration"}, {"version", 1}, {"frames", frames}, {"pairs", pairs},
                          {"edges_kept", r.registration.graph.edges_kept},

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <unordered_map>
 
+#include <Eigen/Geometry>
+
 #include "core/common/errors.h"
 
 namespace colorscan::core {
@@ -51,67 +53,102 @@ Volume Integrate(const PointCloud& cloud, const TsdfOptions& o) {
   return volume;
 }
 
-const Cell kCorner[8] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
-const int kEdge[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+// Each voxel cell (the cube between eight voxel centres) is split into the six tetrahedra of
+// the Kuhn triangulation, all around its diagonal from corner 0 to corner 7: every cube face is
+// cut along the same diagonal in both cells that share it, so the tetrahedra of all cells form
+// one triangulation of the grid. Marching tetrahedra on it gives one surface segment per
+// tetrahedron face, shared by the two tetrahedra of that face: every edge of the mesh has at
+// most two triangles (Surface Nets could join two sheets in one cell and give an edge four).
+// Corner k of a cell is c + (k & 1, k >> 1 & 1, k >> 2 & 1).
+const int kTetrahedra[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}};
+
+Cell CornerOf(const Cell& c, int k) { return c + Cell(k & 1, (k >> 1) & 1, (k >> 2) & 1); }
+
+std::uint64_t GridKey(const Cell& c) {
+  auto part = [](int v) { return std::uint64_t(std::int64_t(v) + (1 << 20)) & 0x1FFFFF; };
+  return (part(c.x()) << 42) | (part(c.y()) << 21) | part(c.z());
+}
 
 struct Extractor {
   const Volume& volume;
   const TsdfOptions& o;
   TriangleMesh mesh;
-  std::unordered_map<Cell, std::int32_t, CellHash> vertex_of_cell;
+  std::unordered_map<std::uint64_t, std::int32_t> vertex_of_edge[7];  // per grid edge direction (1..7)
 
   const Voxel* Seen(const Cell& c) const {
     const auto it = volume.find(c);
     return it != volume.end() && it->second.weight >= o.min_weight ? &it->second : nullptr;
   }
 
-  // The cell with minimum corner c: its vertex at the mean of the crossings on its edges.
-  std::int32_t CellVertex(const Cell& c) {
-    if (const auto it = vertex_of_cell.find(c); it != vertex_of_cell.end()) return it->second;
-    const Voxel* corner[8];
-    for (int k = 0; k < 8; ++k)
-      if (!(corner[k] = Seen(c + kCorner[k]))) return vertex_of_cell[c] = -1;
-    Eigen::Vector3f sum = Eigen::Vector3f::Zero(), color = Eigen::Vector3f::Zero();
-    int crossings = 0;
-    float color_weight = 0;
-    for (const auto& e : kEdge) {
-      const float a = corner[e[0]]->Sdf(), b = corner[e[1]]->Sdf();
-      if ((a < 0) == (b < 0)) continue;
-      const float t = a / (a - b);
-      sum += (c + kCorner[e[0]]).cast<float>() * (1 - t) + (c + kCorner[e[1]]).cast<float>() * t;
-      ++crossings;
-    }
-    if (crossings == 0) return vertex_of_cell[c] = -1;
-    for (int k = 0; k < 8; ++k) {
-      const Voxel& x = *corner[k];
-      color += Eigen::Vector3f(x.r, x.g, x.b);
-      color_weight += x.weight;
-    }
-    const Eigen::Vector3f position = (sum / float(crossings) + Eigen::Vector3f::Constant(0.5f)) * o.voxel_mm;
-    mesh.vertices_mm.push_back(position);
-    color /= std::max(color_weight, 1e-6f);
-    mesh.colors.push_back({std::uint8_t(std::clamp(color.x(), 0.0f, 255.0f)), std::uint8_t(std::clamp(color.y(), 0.0f, 255.0f)),
-                           std::uint8_t(std::clamp(color.z(), 0.0f, 255.0f))});
-    return vertex_of_cell[c] = std::int32_t(mesh.vertices_mm.size() - 1);
+  // The vertex where the iso-surface crosses the grid edge between corners a and b (one of
+  // the tetrahedra's edges: a cube edge, a face diagonal or the cube diagonal), shared by every
+  // tetrahedron with that edge.
+  std::int32_t EdgeVertex(const Cell& a, const Voxel& va, const Cell& b, const Voxel& vb) {
+    // Every edge of the Kuhn tetrahedra steps by 0 or +1 along each axis from its low corner:
+    // the low corner and the step's direction name the edge.
+    const bool ordered = (b - a).minCoeff() >= 0;
+    const Cell& low = ordered ? a : b;
+    const Cell d = ordered ? Cell(b - a) : Cell(a - b);
+    const int direction = (d.x() != 0) | ((d.y() != 0) << 1) | ((d.z() != 0) << 2);
+    auto [it, added] = vertex_of_edge[direction - 1].try_emplace(GridKey(low), std::int32_t(mesh.vertices_mm.size()));
+    if (!added) return it->second;
+    const float sa = va.Sdf(), sb = vb.Sdf();
+    // Kept off the corners, so that two edges that meet there never give one point twice.
+    const float t = std::clamp(sa / (sa - sb), 1e-3f, 1.0f - 1e-3f);
+    const Eigen::Vector3f at = a.cast<float>() * (1 - t) + b.cast<float>() * t;
+    mesh.vertices_mm.push_back((at + Eigen::Vector3f::Constant(0.5f)) * o.voxel_mm);
+    const Eigen::Vector3f ca = Eigen::Vector3f(va.r, va.g, va.b) / std::max(va.weight, 1e-6f);
+    const Eigen::Vector3f cb = Eigen::Vector3f(vb.r, vb.g, vb.b) / std::max(vb.weight, 1e-6f);
+    const Eigen::Vector3f color = (ca * (1 - t) + cb * t).cwiseMax(0.0f).cwiseMin(255.0f);
+    mesh.colors.push_back({std::uint8_t(std::lround(color.x())), std::uint8_t(std::lround(color.y())),
+                           std::uint8_t(std::lround(color.z()))});
+    return it->second;
   }
 
-  // The voxel edge from c along `axis` crosses the surface: join the four cells around it.
-  void EdgeQuad(const Cell& c, int axis, bool inside_first) {
-    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-    Cell around[4] = {c, c, c, c};
-    around[1][u] -= 1;
-    around[2][u] -= 1, around[2][w] -= 1;
-    around[3][w] -= 1;
-    std::int32_t v[4];
-    for (int k = 0; k < 4; ++k)
-      if ((v[k] = CellVertex(around[k])) < 0) return;
-    // Counter-clockwise seen from outside (where the distance is positive).
-    if (inside_first) {
-      mesh.faces.push_back({v[0], v[1], v[2]});
-      mesh.faces.push_back({v[0], v[2], v[3]});
-    } else {
-      mesh.faces.push_back({v[0], v[2], v[1]});
-      mesh.faces.push_back({v[0], v[3], v[2]});
+  // A triangle turned so that its normal points from the inside corners to the outside ones
+  // (counter-clockwise seen from outside, where the distance is positive).
+  void AddTriangle(std::int32_t a, std::int32_t b, std::int32_t c, const Eigen::Vector3f& outward) {
+    const Eigen::Vector3f n = (mesh.vertices_mm[b] - mesh.vertices_mm[a]).cross(mesh.vertices_mm[c] - mesh.vertices_mm[a]);
+    if (n.dot(outward) >= 0)
+      mesh.faces.push_back({a, b, c});
+    else
+      mesh.faces.push_back({a, c, b});
+  }
+
+  void Tetrahedron(const Cell corner[4], const Voxel* value[4]) {
+    int inside[4], outside[4], ni = 0, no = 0;
+    Eigen::Vector3f inside_mean = Eigen::Vector3f::Zero(), outside_mean = Eigen::Vector3f::Zero();
+    for (int k = 0; k < 4; ++k) {
+      if (value[k]->Sdf() < 0)
+        inside[ni++] = k, inside_mean += corner[k].cast<float>();
+      else
+        outside[no++] = k, outside_mean += corner[k].cast<float>();
+    }
+    if (ni == 0 || no == 0) return;
+    const Eigen::Vector3f outward = outside_mean / float(no) - inside_mean / float(ni);
+    auto vertex = [&](int a, int b) { return EdgeVertex(corner[a], *value[a], corner[b], *value[b]); };
+    if (ni == 1 || no == 1) {  // one corner apart from the other three: one triangle
+      const int lone = ni == 1 ? inside[0] : outside[0];
+      const int* others = ni == 1 ? outside : inside;
+      AddTriangle(vertex(lone, others[0]), vertex(lone, others[1]), vertex(lone, others[2]), outward);
+      return;
+    }
+    // Two and two: the quad around the tetrahedron's middle, as two triangles.
+    const std::int32_t v00 = vertex(inside[0], outside[0]), v01 = vertex(inside[0], outside[1]),
+                       v11 = vertex(inside[1], outside[1]), v10 = vertex(inside[1], outside[0]);
+    AddTriangle(v00, v01, v11, outward);
+    AddTriangle(v00, v11, v10, outward);
+  }
+
+  void ExtractCell(const Cell& c) {
+    const Voxel* value[8];
+    for (int k = 0; k < 8; ++k) value[k] = Seen(CornerOf(c, k));
+    for (const auto& tet : kTetrahedra) {
+      Cell corner[4];
+      const Voxel* v[4];
+      bool seen = true;
+      for (int k = 0; k < 4; ++k) seen = seen && (v[k] = value[tet[k]]) != nullptr, corner[k] = CornerOf(c, tet[k]);
+      if (seen) Tetrahedron(corner, v);
     }
   }
 };
@@ -130,16 +167,10 @@ TriangleMesh IntegrateAndExtract(const PointCloud& cloud, const TsdfOptions& o) 
   if (!cloud.empty() && !cloud.has_normals()) throw InputError("mesh: the cloud has no normals");
   const Volume volume = Integrate(cloud, o);
   Extractor ex{volume, o, {}, {}};
-  for (const auto& [c, voxel] : volume) {
-    if (voxel.weight < o.min_weight) continue;
-    const bool inside = voxel.Sdf() < 0;
-    for (int axis = 0; axis < 3; ++axis) {
-      Cell next = c;
-      next[axis] += 1;
-      const Voxel* n = ex.Seen(next);
-      if (n && (n->Sdf() < 0) != inside) ex.EdgeQuad(c, axis, inside);
-    }
-  }
+  // Every seen voxel is the low corner of one cell; cells without eight seen corners give
+  // only the tetrahedra whose four corners are seen.
+  for (const auto& [c, voxel] : volume)
+    if (voxel.weight >= o.min_weight) ex.ExtractCell(c);
   if (!cloud.has_colors()) ex.mesh.colors.clear();
   return std::move(ex.mesh);
 }

@@ -3,9 +3,9 @@
 // Levoy, SIGGRAPH 1996) over a sparse voxel hash (only voxels within the truncation band of
 // the surface exist, so 0.25-0.5 mm voxels fit in memory), integrated from oriented, colored
 // points (the fused cloud: each point writes n . (x - p) into the voxels of its footprint,
-// weighted by the distance across its normal), and its zero iso-surface extracted by Surface
-// Nets (Gibson 1998): one vertex per cell the surface crosses, at the mean of the edge
-// crossings, and one quad per crossed voxel edge.
+// weighted by the distance across its normal), and its zero iso-surface extracted by marching
+// tetrahedra on the Kuhn triangulation of the voxel grid (six tetrahedra per cell): one vertex
+// per crossed tetrahedron edge, every mesh edge shared by at most two triangles.
 
 #include <string>
 

@@ -15,11 +15,11 @@ double SecondsSince(Clock::time_point start) { return std::chrono::duration<doub
 
 // What one frame brings to registration, prepared once.
 struct PreparedFrame {
-  PointCloud coarse;                                // features and RANSAC
-  Features features;
-  std::unique_ptr<PointTree> coarse_tree;
   std::vector<std::unique_ptr<IcpTarget>> targets;  // ICP levels (as source and as target), coarse to fine
   std::vector<const IcpTarget*> target_ptrs;
+  std::unique_ptr<IcpTarget> own_coarse;            // features and RANSAC, when no ICP level has their voxel
+  const IcpTarget* coarse = nullptr;                // the cloud (with normals) and tree features use
+  Features features;
 };
 
 PointCloud WithNormals(const PointCloud& object, float voxel_mm, const FrameRegistrationOptions& o) {
@@ -32,15 +32,31 @@ PointCloud WithNormals(const PointCloud& object, float voxel_mm, const FrameRegi
 }
 
 void Prepare(const PointCloud& object, const FrameRegistrationOptions& o, PreparedFrame* p) {
-  p->coarse = WithNormals(object, o.feature_voxel_mm, o);
-  p->features = ComputeFeatures(p->coarse, o.features);
-  p->coarse_tree = std::make_unique<PointTree>(p->coarse.positions_mm);
-  for (const IcpLevel& level : o.icp.levels) p->targets.push_back(std::make_unique<IcpTarget>(WithNormals(object, level.voxel_mm, o)));
-  for (const auto& t : p->targets) p->target_ptrs.push_back(t.get());
+  for (const IcpLevel& level : o.icp.levels) {
+    p->targets.push_back(std::make_unique<IcpTarget>(WithNormals(object, level.voxel_mm, o)));
+    p->target_ptrs.push_back(p->targets.back().get());
+    if (level.voxel_mm == o.feature_voxel_mm && !p->coarse) p->coarse = p->targets.back().get();
+  }
+  if (!p->coarse) {
+    p->own_coarse = std::make_unique<IcpTarget>(WithNormals(object, o.feature_voxel_mm, o));
+    p->coarse = p->own_coarse.get();
+  }
+  p->features = ComputeFeatures(p->coarse->cloud, o.features);
 }
 
-bool Acceptable(const IcpResult& r, const FrameRegistrationOptions& o) {
-  return r.fitness >= o.min_overlap && r.rms_mm <= o.max_edge_rms_mm && r.color_rms <= o.max_edge_color_rms;
+// The share of the source's overlapping points (finest level, within that level's reach)
+// whose colors agree with their target partner's.
+double ColorAgreement(const PreparedFrame& source, const PreparedFrame& target, const Eigen::Isometry3d& target_from_source,
+                      const FrameRegistrationOptions& o) {
+  const IcpTarget &s = *source.targets.back(), &t = *target.targets.back();
+  const float reach = o.icp.levels.back().max_distance_mm;
+  const double overlap = Overlap(s.cloud, t.tree, target_from_source, reach, 2);
+  return overlap > 0 ? ColorConsistentOverlap(s.cloud, t.cloud, t.tree, target_from_source, reach, 2) / overlap : 0.0;
+}
+
+bool Acceptable(const IcpResult& r, double color_agreement, const FrameRegistrationOptions& o) {
+  return r.fitness >= o.min_overlap && r.rms_mm <= o.max_edge_rms_mm && r.color_rms <= o.max_edge_color_rms &&
+         color_agreement >= o.min_edge_color_agreement;
 }
 
 PoseGraphEdge EdgeOf(const PairReport& pair, const IcpResult& icp) {
@@ -69,13 +85,16 @@ void AddPredictedEdges(const std::vector<PreparedFrame>& prepared, const FrameRe
     PairReport& p = (*pairs)[todo[t]];
     const Eigen::Isometry3d predicted = graph.model_from_frame[p.i].inverse() * graph.model_from_frame[p.j];
     // Only pairs the graph already brings close: quick overlap test at the coarse level first.
-    if (Overlap(prepared[p.j].coarse, *prepared[p.i].coarse_tree, predicted, 2 * o.feature_voxel_mm, 4) < o.min_overlap)
+    if (Overlap(prepared[p.j].coarse->cloud, prepared[p.i].coarse->tree, predicted, 2 * o.feature_voxel_mm, 4) < o.min_overlap)
       continue;
-    const IcpResult icp = RefineIcpPrepared(prepared[p.j].target_ptrs, prepared[p.i].target_ptrs, predicted, o.icp);
+    IcpOptions icp_options = o.icp;
+    icp_options.abandon_below_fitness = o.min_overlap;  // as for the pairs: no edge, no fine levels
+    const IcpResult icp = RefineIcpPrepared(prepared[p.j].target_ptrs, prepared[p.i].target_ptrs, predicted, icp_options);
+    const double agreement = ColorAgreement(prepared[p.j], prepared[p.i], icp.target_from_source, o);
     std::lock_guard guard(lock);
-    p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms;
+    p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms, p.color_agreement = agreement;
     p.target_from_source = icp.target_from_source;
-    if (Acceptable(icp, o)) {
+    if (Acceptable(icp, agreement, o)) {
       p.accepted = true;
       edges->push_back(EdgeOf(p, icp));
       icp_of_edge->push_back(icp);
@@ -93,11 +112,13 @@ std::string FrameRegistrationOptions::Validate() const {
   if (!(feature_voxel_mm > 0.05f && feature_voxel_mm < 50)) return "feature_voxel_mm must be in (0.05, 50) mm";
   if (icp.levels.empty()) return "icp.levels must not be empty";
   for (const IcpLevel& l : icp.levels)
-    if (!(l.voxel_mm > 0.01f) || !(l.max_distance_mm > 0) || l.max_iterations < 1)
-      return "icp.levels need voxel_mm > 0.01, max_distance_mm > 0 and max_iterations >= 1";
+    if (!(l.voxel_mm > 0.01f) || !(l.max_distance_mm > 0) || l.max_iterations < 1 || !(l.stop_rotation_rad >= 0) ||
+        !(l.stop_translation_mm >= 0))
+      return "icp.levels need voxel_mm > 0.01, max_distance_mm > 0, max_iterations >= 1 and stop thresholds >= 0";
   if (!(icp.color_weight >= 0 && icp.color_weight < 1)) return "icp.color_weight must be in [0, 1)";
   if (!(min_overlap > 0 && min_overlap <= 1)) return "min_overlap must be in (0, 1]";
   if (!(max_edge_rms_mm > 0)) return "max_edge_rms_mm must be positive";
+  if (!(min_edge_color_agreement >= 0 && min_edge_color_agreement <= 1)) return "min_edge_color_agreement must be in [0, 1]";
   if (normal_neighbours < 5) return "normal_neighbours must be at least 5";
   return {};
 }
@@ -121,14 +142,21 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
   result.seconds_support = SecondsSince(stage_start);
   stage_start = Clock::now();
   for (const auto& obj : objects) result.object_points.push_back(obj.size());
+  std::mutex lock;
 
+  // Frames are prepared in parallel, one per thread (the loops inside then run on that thread).
   std::vector<PreparedFrame> prepared(n);
+  std::size_t frames_done = 0;
+#pragma omp parallel for schedule(dynamic, 1)
   for (int f = 0; f < n; ++f) {
-    if (progress.IsCancelRequested()) return result.cancelled = true, result;
-    progress.Report("features (frame " + std::to_string(f + 1) + " of " + std::to_string(n) + ")", std::size_t(f),
-                    std::size_t(n));
+    if (progress.IsCancelRequested()) continue;
     Prepare(objects[f], o, &prepared[f]);
+    std::lock_guard guard(lock);
+    ++frames_done;
+    progress.Report("features (frame " + std::to_string(frames_done) + " of " + std::to_string(n) + ")", frames_done,
+                    std::size_t(n));
   }
+  if (progress.IsCancelRequested()) return result.cancelled = true, result;
 
   result.seconds_features = SecondsSince(stage_start);
   stage_start = Clock::now();
@@ -137,25 +165,27 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     for (int j = i + 1; j < n; ++j) result.pairs.push_back({i, j});
   std::vector<PoseGraphEdge> edges;
   std::vector<IcpResult> icp_of_edge;
-  std::mutex lock;
   std::size_t done = 0;
+  IcpOptions pair_icp = o.icp;
+  pair_icp.abandon_below_fitness = o.min_overlap;  // a pair that pairs less at a coarse level is no edge
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::int64_t k = 0; k < std::int64_t(result.pairs.size()); ++k) {
     if (progress.IsCancelRequested()) continue;
     PairReport& p = result.pairs[k];
     const PreparedFrame &target = prepared[p.i], &source = prepared[p.j];
-    const GlobalAlignment g =
-        AlignGlobally(source.coarse, source.features, target.coarse, target.features, *target.coarse_tree, o.global);
+    const GlobalAlignment g = AlignGlobally(source.coarse->cloud, source.features, target.coarse->cloud, target.features,
+                                            target.coarse->tree, o.global);
     p.matches = g.matches, p.inliers = g.inliers;
     IcpResult icp;
     // A sample that overlaps little is no pair worth refining (most pairs of a scan around an
     // object see different sides).
     const bool worth = g.found && g.fitness >= 0.5 * o.min_overlap;
-    if (worth) icp = RefineIcpPrepared(source.target_ptrs, target.target_ptrs, g.target_from_source, o.icp);
+    if (worth) icp = RefineIcpPrepared(source.target_ptrs, target.target_ptrs, g.target_from_source, pair_icp);
+    const double agreement = worth ? ColorAgreement(source, target, icp.target_from_source, o) : 0.0;
     std::lock_guard guard(lock);
-    p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms;
+    p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms, p.color_agreement = agreement;
     p.target_from_source = icp.target_from_source;
-    if (worth && Acceptable(icp, o)) {
+    if (worth && Acceptable(icp, agreement, o)) {
       p.accepted = true;
       edges.push_back(EdgeOf(p, icp));
       icp_of_edge.push_back(icp);
@@ -171,8 +201,8 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
   stage_start = Clock::now();
   PoseGraphOptions graph_options = o.graph;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (const auto& p : prepared[0].coarse.positions_mm) centre += p.cast<double>();
-  if (!prepared[0].coarse.empty()) centre /= double(prepared[0].coarse.size());
+  for (const auto& p : prepared[0].coarse->cloud.positions_mm) centre += p.cast<double>();
+  if (!prepared[0].coarse->cloud.empty()) centre /= double(prepared[0].coarse->cloud.size());
   graph_options.centre_mm = centre;
   graph_options.anchor = 0;
   auto solve = [&] {

@@ -28,8 +28,14 @@ struct FrameRegistrationOptions {
   GlobalAlignmentOptions global;
   IcpOptions icp;                      // levels' voxel_mm give the frame pyramid
   double min_overlap = 0.2;            // an edge needs this share of the source paired at the fine level ...
-  double max_edge_rms_mm = 0.15;       // ... a point-to-plane RMS below this ...
-  double max_edge_color_rms = 0.12;    // ... and a luminance RMS below this (0..1), else it is no edge
+  // ... a point-to-plane RMS below this (correct pairs of the simulated rig: under 0.015 mm;
+  // half turns of the pebble: most above 0.05; docs/merging.md) ...
+  double max_edge_rms_mm = 0.05;
+  double max_edge_color_rms = 0.12;    // ... a luminance RMS below this (0..1) ...
+  // ... and at least this share of its overlapping points agreeing in color (ColorsAgree), else
+  // it is no edge: a half turn of a nearly symmetric object fits the geometry as well as the
+  // right pose, but puts paint on other paint.
+  double min_edge_color_agreement = 0.98;
   PoseGraphOptions graph;
   int normal_neighbours = 16;
   std::optional<Eigen::Vector3f> viewpoint_mm;  // the camera centre in the frames' frame, to orient normals
@@ -40,6 +46,7 @@ struct PairReport {
   int i = 0, j = 0;                    // target, source
   int matches = 0, inliers = 0;
   double fitness = 0, rms_mm = 0, color_rms = 0;
+  double color_agreement = 1;          // share of the overlapping points whose colors agree (1 without colors)
   bool accepted = false, kept = false;
   Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();  // the ICP result
 };

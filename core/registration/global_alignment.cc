@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <random>
 
+#include "core/registration/cloud_geometry.h"
 #include "core/registration/kabsch.h"
 
 namespace colorscan::core {
@@ -39,6 +40,17 @@ bool EdgesAgree(const std::vector<Eigen::Vector3d>& s, const std::vector<Eigen::
 
 }  // namespace
 
+bool ColorsAgree(const Rgb8& source, const Rgb8& target, float gain) {
+  const float ls = gain * Luminance(source), lt = Luminance(target);
+  if (ls < 0.06f && lt < 0.06f) return true;  // both dark: their chromaticity is mostly noise
+  if (ls > 1.4f * lt + 0.02f || lt > 1.4f * ls + 0.02f) return false;
+  const auto chroma = [](const Rgb8& c) {
+    const float sum = float(c[0]) + float(c[1]) + float(c[2]) + 1.0f;
+    return Eigen::Vector2f(float(c[0]) / sum, float(c[1]) / sum);
+  };
+  return (chroma(source) - chroma(target)).norm() < 0.04f;
+}
+
 double Overlap(const PointCloud& source, const PointTree& target_tree, const Eigen::Isometry3d& target_from_source,
                float distance_mm, int stride) {
   if (source.empty()) return 0;
@@ -51,6 +63,29 @@ double Overlap(const PointCloud& source, const PointTree& target_tree, const Eig
     ++total;
   }
   return double(near) / double(total);
+}
+
+double ColorConsistentOverlap(const PointCloud& source, const PointCloud& target, const PointTree& target_tree,
+                              const Eigen::Isometry3d& target_from_source, float distance_mm, int stride) {
+  if (!source.has_colors() || !target.has_colors()) return Overlap(source, target_tree, target_from_source, distance_mm, stride);
+  if (source.empty()) return 0;
+  const Eigen::Isometry3f t = target_from_source.cast<float>();
+  std::vector<std::pair<std::int32_t, std::int32_t>> near;  // (source, target)
+  std::size_t total = 0;
+  double source_luma = 0, target_luma = 0;
+  for (std::size_t i = 0; i < source.size(); i += std::size_t(std::max(stride, 1)), ++total) {
+    float d2 = 0;
+    const std::int32_t q = target_tree.Nearest(t * source.positions_mm[i], &d2);
+    if (q < 0 || d2 >= distance_mm * distance_mm) continue;
+    near.emplace_back(std::int32_t(i), q);
+    source_luma += Luminance(source.colors[i]), target_luma += Luminance(target.colors[q]);
+  }
+  if (near.empty()) return 0;
+  // One gain for the pair (frames may differ in exposure), then each point's color against it.
+  const float gain = source_luma > 1e-6 ? float(target_luma / source_luma) : 1.0f;
+  std::size_t agree = 0;
+  for (const auto& [i, q] : near) agree += ColorsAgree(source.colors[i], target.colors[q], gain);
+  return double(agree) / double(total);
 }
 
 GlobalAlignment AlignGlobally(const PointCloud& source, const Features& source_features, const PointCloud& target,
@@ -90,9 +125,12 @@ GlobalAlignment AlignGlobally(const PointCloud& source, const Features& source_f
     bool ok = false;
     const Eigen::Isometry3d refined = Kabsch(si, ti, nullptr, &ok);
     const Eigen::Isometry3d candidate = ok ? refined : h.transform;
-    const double fitness = Overlap(source, target_tree, candidate, o.fitness_mm, 2);
-    if (fitness > result.fitness) {
-      result.fitness = fitness;
+    // By overlap whose colors agree: on a nearly symmetric object a half turn overlaps as well
+    // as the right pose (geometry alone picks either), but then paint lands on other paint.
+    const double score = ColorConsistentOverlap(source, target, target_tree, candidate, o.fitness_mm, 2);
+    if (score > result.color_fitness) {
+      result.color_fitness = score;
+      result.fitness = Overlap(source, target_tree, candidate, o.fitness_mm, 2);
       result.target_from_source = candidate;
       result.inliers = CountInliers(s, t, candidate, inlier_sq, nullptr);
       result.found = true;

@@ -27,12 +27,23 @@ struct GlobalAlignment {
   int matches = 0;        // mutual descriptor matches
   int inliers = 0;        // of those, consistent with the transform (higher is better)
   double fitness = 0;     // share of source points within fitness_mm of the target (0..1, higher is better)
+  double color_fitness = 0;  // of all source points, the share that is within it and agrees in color
   bool found = false;
 };
 
 GlobalAlignment AlignGlobally(const PointCloud& source, const Features& source_features, const PointCloud& target,
                               const Features& target_features, const PointTree& target_tree,
                               const GlobalAlignmentOptions& options = {});
+
+// Whether two colors of one surface point seen in two frames agree: luminance within 40 % once
+// the source's is scaled by `gain` (target over source exposure), chromaticity within 0.04
+// (both unchanged by the exposure); two dark colors always agree.
+bool ColorsAgree(const Rgb8& source, const Rgb8& target, float gain);
+
+// Like Overlap, counting only the points whose color agrees with their nearest target point's
+// (ColorsAgree, one gain for the whole pair); Overlap when either cloud has no colors.
+double ColorConsistentOverlap(const PointCloud& source, const PointCloud& target, const PointTree& target_tree,
+                              const Eigen::Isometry3d& target_from_source, float distance_mm, int stride = 1);
 
 // The share of `source` points within distance_mm of the tree's points after `target_from_source`
 // (every `stride`-th source point).

@@ -197,7 +197,7 @@ IcpResult RefineIcpPrepared(const std::vector<const IcpTarget*>& source_levels,
       const Vector6d x = SolveStep(pairs, target, lambda, result.gain, level.max_distance_mm / 3, &result.information);
       if (!x.allFinite()) break;
       result.target_from_source = Increment(x) * result.target_from_source;
-      if (x.head<3>().norm() < o.stop_rotation_rad && x.tail<3>().norm() < o.stop_translation_mm) break;
+      if (x.head<3>().norm() < level.stop_rotation_rad && x.tail<3>().norm() < level.stop_translation_mm) break;
     }
     // The figures of the level (the last level's are the result's).
     pairs = FindPairs(source, sample, target, result.target_from_source, level.max_distance_mm, min_cos,
@@ -213,6 +213,7 @@ IcpResult RefineIcpPrepared(const std::vector<const IcpTarget*>& source_levels,
     result.fitness = double(pairs.size()) / double(sample.size());
     result.rms_mm = pairs.empty() ? 0 : std::sqrt(sum_sq / double(pairs.size()));
     result.color_rms = pairs.empty() ? 0 : std::sqrt(color_sq / double(pairs.size()));
+    if (result.fitness < o.abandon_below_fitness) break;
   }
   return result;
 }

@@ -23,6 +23,11 @@ struct IcpLevel {
   float max_distance_mm = 2.0f;   // farther pairs are dropped
   int max_iterations = 30;
   bool photometric = true;        // the color term applies at this level (when color_weight > 0)
+  // An iteration that moves less than this (radians, and mm) ends the level. A coarse level
+  // only has to bring the next one within its reach, so it may stop far earlier than the
+  // finest one, whose result is the pose (measured: docs/merging.md, "Speed").
+  double stop_rotation_rad = 1e-6;
+  double stop_translation_mm = 1e-5;
 };
 
 struct IcpOptions {
@@ -30,12 +35,19 @@ struct IcpOptions {
   // regions); the finest level is geometric only: shading changes as the object turns under
   // the rig's light, so a color term there pulls by a few hundredths of a degree (measured,
   // docs/merging.md).
-  std::vector<IcpLevel> levels = {{2.0f, 6.0f, 20, true}, {1.0f, 2.0f, 20, true}, {0.5f, 0.8f, 30, false}};
+  std::vector<IcpLevel> levels = {{2.0f, 6.0f, 20, true, 1e-4, 1e-3},
+                                   {1.0f, 2.0f, 20, true, 2e-5, 2e-4},
+                                   {0.5f, 0.8f, 30, false, 5e-6, 5e-5}};
   double color_weight = 0.05;        // lambda above, 0..1 (0: geometry only)
   float max_normal_angle_deg = 60;   // pairs whose normals differ more are dropped
-  double stop_rotation_rad = 1e-6;   // an iteration that moves less than this ...
-  double stop_translation_mm = 1e-5; // ... and this ends the level
-  int max_source_points = 15000;     // per level, an even subsample of the source beyond this
+  // Per level, an even subsample of the source beyond this: 6000 points spread over a frame
+  // pin the pose far below the floors (0.05 degrees, 0.05 mm), and the nearest-neighbour
+  // queries of the pairs are most of a merge's time (docs/merging.md, "Speed").
+  int max_source_points = 6000;
+  // After a level whose share of paired source points is below this, the finer levels are not
+  // run (they pair fewer, with shorter reaches): a pair that cannot become an edge costs one
+  // coarse level. 0: every level runs.
+  double abandon_below_fitness = 0;
   bool drop_boundary_pairs = true;   // drop pairs with a point on either cloud's edge
 };
 

@@ -34,6 +34,7 @@ std::vector<std::vector<bool>> StaticMasks(const std::vector<PointCloud>& frames
     for (const auto& p : frames[f].positions_mm) frames_in_cell[CellKey(CellOf(p, o.voxel_mm))] |= std::uint64_t(1) << f;
   const int needed = std::max(1, int(std::ceil(o.static_share * double(tracked - 1))));
   std::vector<std::vector<bool>> masks(frames.size());
+#pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t f = 0; f < frames.size(); ++f) {
     masks[f].assign(frames[f].size(), false);
     const std::uint64_t self = f < tracked ? std::uint64_t(1) << f : 0;

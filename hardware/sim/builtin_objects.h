@@ -1,6 +1,8 @@
 #pragma once
 // The simulated rig's built-in meshes.
 
+#include <string>
+
 #include "core/geometry/point_cloud.h"
 
 namespace colorscan::hw::sim {
@@ -10,6 +12,20 @@ namespace colorscan::hw::sim {
 // curvature, and a painted pattern with bright, dark and colored patches and stripes, all with
 // smooth edges a few tenths of a millimetre wide (a printed texture, not a step).
 core::TriangleMesh MakeFigurine();
+
+// Issue 5's hard cases for registration (builtin_objects_hard.cc), each about 0.5 mm between
+// vertices. The pebble: an ellipsoid of 72 x 56 x 44 mm with three different axes, so a half
+// turn about any axis maps it onto itself (a flipped frame fits an upright one geometrically),
+// broken only by a 1.2 mm dent, a 0.8 mm bump and painted spots.
+core::TriangleMesh MakePebble();
+// The vase: about 70 x 60 x 100 mm, a rounded body with a lip, a ridge band, a boss and a dent;
+// its lower part and a wide panel (about 45 % of the surface) are near-black lacquer
+// (sRGB 38, 36, 40: about 2 % reflectance), which returns a laser line of about 4 DN.
+core::TriangleMesh MakeDarkVase();
+
+// The built-in object of that name: "figurine", "pebble" or "dark-vase" (the rig file's
+// scene.object). Throws core::InputError naming the known ones.
+core::TriangleMesh MakeBuiltinObject(const std::string& name);
 
 // The plinth the object rests on, in world coordinates: a cylinder whose top is the disc of
 // `radius_mm` around `center_xy_mm` at z = 0.

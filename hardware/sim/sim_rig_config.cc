@@ -135,12 +135,16 @@ SimRigConfig Parse(const std::string& text, const std::string& source, SimRigCon
   if (root.contains("filter")) ParseFilter(f, root["filter"], rig.filter);
   if (root.contains("scene")) {
     const Json& s = root["scene"];
-    CheckKnownKeys(f, s, "scene", {"ambient_background", "support"});
+    CheckKnownKeys(f, s, "scene", {"ambient_background", "support", "object"});
     ReadNumber(f, s, "scene", "ambient_background", rig.ambient_background, 0, 1);
     if (s.contains("support")) {
       const std::string support = f.String(s["support"], "scene.support");
       if (support != "plinth" && support != "none") f.Fail("scene.support", "\"plinth\" or \"none\"");
       rig.support = support == "plinth";
+    }
+    if (s.contains("object")) {
+      rig.object = f.String(s["object"], "scene.object");
+      if (!IsBuiltinObject(rig.object)) f.Fail("scene.object", "\"figurine\", \"pebble\" or \"dark-vase\"");
     }
   }
   if (root.contains("effects")) {
@@ -216,7 +220,16 @@ SimRigConfig SimRigByName(const std::string& name) {
     rig.speckle = rig.microstep_error = rig.filter_shift = false;
     return rig;
   }
-  throw core::InputError("unknown simulated rig '" + name + "' (expected sim, sim:ideal or a rig JSON file)");
+  // "sim:OBJECT" and "sim:ideal:OBJECT": the same rig scanning another built-in object.
+  const std::size_t last = name.rfind(':');
+  if (last != std::string::npos && last > 0 && IsBuiltinObject(name.substr(last + 1)) &&
+      (name.substr(0, last) == "sim" || name.substr(0, last) == "sim:ideal")) {
+    rig = SimRigByName(name.substr(0, last));
+    rig.object = name.substr(last + 1);
+    return rig;
+  }
+  throw core::InputError("unknown simulated rig '" + name +
+                         "' (expected sim, sim:ideal, either followed by :pebble or :dark-vase, or a rig JSON file)");
 }
 
 SimRigConfig ParseSimRig(const std::string& json_text, const std::string& source_name) {

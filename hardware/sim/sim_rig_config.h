@@ -58,6 +58,7 @@ struct SimRigConfig {
   SimFilterConfig filter;
   double ambient_background = 0.02;  // reflectance of what lies behind the scene
   bool support = true;               // the plinth the object rests on
+  std::string object = "figurine";   // the built-in object scanned (builtin_objects.h), unless a mesh is given
   bool speckle = false, microstep_error = false, filter_shift = false;  // later issues
 
   // The exact calibration of this rig (camera, every laser plane of the sweep, color response).
@@ -66,9 +67,12 @@ struct SimRigConfig {
 
 // The default rig (resources/rigs/sim-default.json, compiled in).
 SimRigConfig DefaultSimRig();
-// "sim" or "sim:ideal" (the default without speckle, microstep errors and filter shift).
+// "sim" or "sim:ideal" (the default without speckle, microstep errors and filter shift), each
+// optionally followed by ":pebble" or ":dark-vase" (another built-in object).
 SimRigConfig SimRigByName(const std::string& name);
 // Parses a rig JSON whose devices are all "sim". Throws core::InputError naming the field.
+// Whether `name` is one of the built-in objects' names (figurine, pebble, dark-vase).
+bool IsBuiltinObject(const std::string& name);
 SimRigConfig ParseSimRig(const std::string& json_text, const std::string& source_name);
 
 }  // namespace colorscan::hw::sim

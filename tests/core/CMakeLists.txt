@@ -23,6 +23,6 @@ colorscan_test(test_core
 target_compile_definitions(test_core PRIVATE COLORSCAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # Registration and fusion on synthetic views of the simulator's figurine (known transforms).
 colorscan_test(test_registration
-  SOURCES test_registration.cc test_fusion.cc
+  SOURCES test_registration.cc test_fusion.cc test_sparse_tsdf.cc
   LIBS colorscan_hardware colorscan_core
   LABELS core)
