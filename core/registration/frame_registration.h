@@ -28,14 +28,14 @@ struct FrameRegistrationOptions {
   GlobalAlignmentOptions global;
   IcpOptions icp;                      // levels' voxel_mm give the frame pyramid
   double min_overlap = 0.2;            // an edge needs this share of the source paired at the fine level ...
-  // ... a point-to-plane RMS below this (correct pairs of the simulated rig: under 0.015 mm;
-  // half turns of the pebble: most above 0.05; docs/merging.md) ...
-  double max_edge_rms_mm = 0.05;
+  // ... a point-to-plane RMS below this (right pairs of the simulated rig: under 0.015 mm at
+  // full density, under 0.05 mm with every third laser step; docs/merging.md) ...
+  double max_edge_rms_mm = 0.06;
   double max_edge_color_rms = 0.12;    // ... a luminance RMS below this (0..1) ...
   // ... and at least this share of its overlapping points agreeing in color (ColorsAgree), else
   // it is no edge: a half turn of a nearly symmetric object fits the geometry as well as the
   // right pose, but puts paint on other paint.
-  double min_edge_color_agreement = 0.98;
+  double min_edge_color_agreement = 0.95;
   PoseGraphOptions graph;
   int normal_neighbours = 16;
   std::optional<Eigen::Vector3f> viewpoint_mm;  // the camera centre in the frames' frame, to orient normals

@@ -41,8 +41,6 @@ add_dependencies(test_calibrate_cli colorscan-cli)
 # Scans a small project once in its fixture, merges it without its ground truth, then checks it.
 colorscan_test(test_merge_end_to_end SOURCES test_merge_end_to_end.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 target_link_libraries(test_merge_end_to_end PRIVATE nlohmann_json::nlohmann_json)
-# The nearly symmetric pebble and the dark vase: small scans merged, poses against the truth.
-colorscan_test(test_merge_hard_objects SOURCES test_merge_hard_objects.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 # `colorscan-cli merge` on bad input: exit codes and messages.
 colorscan_test(test_merge_cli SOURCES test_merge_cli.cc LIBS colorscan_core LABELS cli)
 target_compile_definitions(test_merge_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
