@@ -63,6 +63,19 @@ TEST(SimRig, RigFileFieldsAreValidatedByName) {
   ExpectRefusedNaming("{\"format\": ", "invalid JSON");
 }
 
+TEST(SimRig, TheBuiltInObjectIsChosenByTheRigSpecOrTheRigFile) {
+  EXPECT_EQ(SimRigByName("sim").object, "figurine");
+  EXPECT_EQ(SimRigByName("sim:pebble").object, "pebble");
+  const SimRigConfig ideal_vase = SimRigByName("sim:ideal:dark-vase");
+  EXPECT_EQ(ideal_vase.object, "dark-vase");
+  EXPECT_EQ(ideal_vase.name, "sim-ideal");
+  EXPECT_THROW(SimRigByName("sim:marble"), core::InputError);
+  EXPECT_THROW(SimRigByName("sim:pebble:ideal"), core::InputError);
+  EXPECT_EQ(ParseSimRig(DefaultJsonWith([](auto& j) { j["scene"]["object"] = "pebble"; }), "rig.json").object, "pebble");
+  ExpectRefusedNaming(DefaultJsonWith([](auto& j) { j["scene"]["object"] = "cube"; }), "scene.object");
+  EXPECT_THROW(MakeBuiltinObject("cube"), core::InputError);
+}
+
 TEST(SimRig, OpenRigRefusesUnknownSpecs) {
   EXPECT_THROW(OpenRig("simulator"), core::InputError);
   EXPECT_THROW(OpenRig("sim:turbo"), core::InputError);
