@@ -1,5 +1,6 @@
 #include "core/fusion/mesh_cleanup.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -110,15 +111,18 @@ std::string MeshCleanupOptions::Validate() const {
 }
 
 std::vector<std::vector<std::int32_t>> BoundaryLoops(const TriangleMesh& mesh) {
+  // An edge of exactly one face lies on the boundary. Counted without direction: where two
+  // neighbouring faces disagree in winding, their shared edge runs the same way in both and is
+  // still no boundary (filling it would give it a third face).
+  const auto undirected = [](std::int32_t a, std::int32_t b) { return EdgeKey(std::min(a, b), std::max(a, b)); };
   std::unordered_map<std::uint64_t, int> uses;
   for (const auto& f : mesh.faces)
-    for (int k = 0; k < 3; ++k) ++uses[EdgeKey(f[k], f[(k + 1) % 3])];
-  // A directed edge whose reverse no face uses lies on the boundary.
+    for (int k = 0; k < 3; ++k) ++uses[undirected(f[k], f[(k + 1) % 3])];
   std::multimap<std::int32_t, std::int32_t> next;
   for (const auto& f : mesh.faces)
     for (int k = 0; k < 3; ++k) {
       const std::int32_t a = f[k], b = f[(k + 1) % 3];
-      if (!uses.count(EdgeKey(b, a))) next.emplace(a, b);
+      if (uses[undirected(a, b)] == 1) next.emplace(a, b);
     }
   std::vector<std::vector<std::int32_t>> loops;
   while (!next.empty()) {
@@ -154,7 +158,12 @@ MeshCleanupReport CleanUpMesh(TriangleMesh* mesh, const MeshCleanupOptions& o) {
     *mesh = std::move(smaller);
   }
   for (const auto& loop : BoundaryLoops(*mesh)) {
-    if (o.watertight || int(loop.size()) <= o.max_hole_edges) {
+    // A loop through one vertex twice (two holes touching there) would give that vertex's
+    // edge to the fan's centre four triangles: it stays open.
+    std::vector<std::int32_t> sorted = loop;
+    std::sort(sorted.begin(), sorted.end());
+    const bool simple = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+    if (simple && (o.watertight || int(loop.size()) <= o.max_hole_edges)) {
       FillLoop(mesh, loop);
       ++report.holes_filled;
     } else {

@@ -11,7 +11,7 @@ namespace colorscan::core {
 
 struct MeshCleanupOptions {
   int max_hole_edges = 40;          // boundary loops of at most this many edges are filled (0: none)
-  bool watertight = false;          // fill every boundary loop, whatever its size
+  bool watertight = false;          // fill every boundary loop, whatever its size (not those through a vertex twice)
   std::size_t target_faces = 0;     // decimate to at most this many triangles (0: keep all)
   std::size_t min_component_faces = 50;  // drop floating fragments smaller than this
   std::string Validate() const;

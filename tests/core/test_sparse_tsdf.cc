@@ -1,7 +1,7 @@
 // The mesh of the sparse TSDF: on oriented points spread over the whole figurine (ears, eye
 // dents and a groove bring sheets close together), every mesh edge has at most two triangles,
-// by our own count and by Open3D's reading of the written PLY (another program), and the mesh
-// lies on the true surface.
+// before and after the default clean-up, by our own count and by Open3D's reading of the
+// written PLY (another program), and the mesh lies on the true surface.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/fusion/mesh_cleanup.h"
 #include "core/fusion/sparse_tsdf.h"
 #include "core/evaluation/mesh_distance.h"
 #include "core/io/ply.h"
@@ -53,8 +54,11 @@ std::string RunPython(const std::string& script) {
 
 TEST(SparseTsdf, EveryEdgeHasAtMostTwoTrianglesAndTheMeshLiesOnTheSurface) {
   const TriangleMesh figurine = hw::sim::MakeFigurine();
-  const TriangleMesh mesh = IntegrateAndExtract(AllAround(figurine));
+  TriangleMesh mesh = IntegrateAndExtract(AllAround(figurine));
   ASSERT_GT(mesh.faces.size(), 100000u);
+  EXPECT_EQ(EdgesWithMoreThanTwoFaces(mesh), 0u);
+  // The default clean-up (small fragments dropped, small holes filled) keeps it so.
+  CleanUpMesh(&mesh);
   EXPECT_EQ(EdgesWithMoreThanTwoFaces(mesh), 0u);
 
   PointCloud vertices;
