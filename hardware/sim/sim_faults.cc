@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "core/common/errors.h"
+#include "hardware/sim/sim_rig_config.h"
 #include "hardware/sim/sim_world.h"
 
 namespace colorscan::hw::sim {
@@ -78,10 +79,15 @@ SimRigSpec ParseSimRigSpec(const std::string& spec) {
     }
     const std::size_t colon = std::min(rest.find(':'), rest.size());
     const std::string option = rest.substr(0, colon);
-    if (option.rfind("faults=", 0) != 0)
+    if (IsBuiltinObject(option)) {
+      parsed.base += ":" + option;  // another built-in object: part of the rig, kept on resume
+    } else if (option.rfind("faults=", 0) == 0) {
+      for (const SimFault& f : ParseFaultList(option.substr(7), spec)) parsed.faults.push_back(f);
+    } else {
       throw core::InputError("--rig " + spec + ": unknown option '" + option +
-                             "' (expected faults=KIND@FRAME[/STEP][xCOUNT],... or laser_log=PATH)");
-    for (const SimFault& f : ParseFaultList(option.substr(7), spec)) parsed.faults.push_back(f);
+                             "' (expected a built-in object (pebble, dark-vase), faults=KIND@FRAME[/STEP][xCOUNT],... "
+                             "or laser_log=PATH)");
+    }
     rest = rest.substr(std::min(rest.size(), colon + 1));
   }
   return parsed;

@@ -39,7 +39,7 @@ struct SimFault {
 
 // A "sim" rig spec split into the rig's name (sim, sim:ideal) and its one-off options.
 struct SimRigSpec {
-  std::string base;
+  std::string base;  // sim or sim:ideal, with its object if not the figurine (sim:pebble)
   std::vector<SimFault> faults;
   std::string laser_log;
 };
