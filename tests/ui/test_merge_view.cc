@@ -100,7 +100,9 @@ TEST_F(MergeViewTest, MergesTheCheckedFramesWatchingThemMoveIntoPlaceThenShowsTh
     const auto& frames = window_->cloud_view().frame_of_point();
     const auto it = std::find(frames.begin(), frames.end(), 1);
     if (it != frames.end()) frame_1_point.push_back(window_->cloud_view().cloud().positions_mm[std::size_t(it - frames.begin())]);
-    if (step == 1) EXPECT_EQ(window_->cloud_view().style().shading, Shading::kFrame);  // frames told apart
+    if (step == 1) {
+      EXPECT_EQ(window_->cloud_view().style().shading, Shading::kFrame);  // frames told apart
+    }
     if (step == MergeAnimation::kSteps / 2) SaveWindowShot(*window_, "gui_merge_moving");
   });
   window_->findChild<QDockWidget*>("merge_dock")->raise();  // (for the screenshots)
