@@ -11,7 +11,6 @@
 namespace colorscan::hw::sim {
 namespace {
 
-constexpr int kNoiseTableBits = 22;
 
 // The mean of a Gaussian line profile exp(-s^2 / 2 sigma^2) over one pixel, across which the
 // distance s to the light plane changes by `ds_per_px` (the pixel integrates the light it
@@ -38,10 +37,6 @@ SimRenderer::SimRenderer(const SimRigConfig& rig, const core::Calibration& truth
       world_from_camera_(truth.camera_from_world.inverse()),
       width_(rig.camera.width_px),
       height_(rig.camera.height_px) {
-  std::mt19937_64 generator(12345);
-  std::normal_distribution<float> normal(0.f, 1.f);
-  noise_table_.resize(std::size_t{1} << kNoiseTableBits);
-  for (float& n : noise_table_) n = normal(generator);
 }
 
 core::PixelFormat SimRenderer::Format() const {
@@ -173,24 +168,30 @@ std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
   return signal;
 }
 
-core::Image8 SimRenderer::Render(const Lighting& lighting, std::uint64_t picture_index) const {
-  const std::vector<float> signal = ExpectedSignal(lighting);
-  const auto& cam = rig_.camera;
+SensorNoise::SensorNoise(int table_bits, std::uint64_t seed) {
+  std::mt19937_64 generator(seed);
+  std::normal_distribution<float> normal(0.f, 1.f);
+  table_.resize(std::size_t{1} << table_bits);
+  for (float& n : table_) n = normal(generator);
+}
+
+core::Image8 SensorNoise::Expose(const std::vector<float>& signal, int width, int height,
+                                 const SimCameraConfig& cam, std::uint64_t picture_index, std::uint64_t stride) const {
   const float electrons_per_dn = float(cam.full_well_e / 255.0);
   const float read_noise_e = float(cam.read_noise_e);
   const float black = float(cam.black_level_dn);
-  const std::size_t mask = noise_table_.size() - 1;
-  core::Image8 image(width_, height_, 1);
+  const std::size_t mask = table_.size() - 1;
+  core::Image8 image(width, height, 1);
 #pragma omp parallel for schedule(static)
-  for (int v = 0; v < height_; ++v) {
+  for (int v = 0; v < height; ++v) {
     // A fresh, independent run of the noise table for every row of every picture.
-    std::size_t n = Mix64(picture_index * 1000003ull + std::uint64_t(v)) & mask;
+    std::size_t n = Mix64(picture_index * stride + std::uint64_t(v)) & mask;
     std::uint8_t* out = image.row(v);
-    const float* in = signal.data() + std::size_t(v) * width_;
-    for (int u = 0; u < width_; ++u) {
+    const float* in = signal.data() + std::size_t(v) * width;
+    for (int u = 0; u < width; ++u) {
       float electrons = std::max(0.f, in[u]) * electrons_per_dn;
       if (cam.noise) {
-        electrons += std::sqrt(electrons) * noise_table_[n] + read_noise_e * noise_table_[(n + 1) & mask];
+        electrons += std::sqrt(electrons) * table_[n] + read_noise_e * table_[(n + 1) & mask];
         n = (n + 2) & mask;
       }
       const float dn = black + electrons / electrons_per_dn;
@@ -198,6 +199,10 @@ core::Image8 SimRenderer::Render(const Lighting& lighting, std::uint64_t picture
     }
   }
   return image;
+}
+
+core::Image8 SimRenderer::Render(const Lighting& lighting, std::uint64_t picture_index) const {
+  return sensor_.Expose(ExpectedSignal(lighting), width_, height_, rig_.camera, picture_index, 1000003ull);
 }
 
 bool SimRenderer::SurfacePoint(int u, int v, Eigen::Vector3d* point_mm) const {

@@ -19,6 +19,20 @@
 
 namespace colorscan::hw::sim {
 
+// The camera's sensor, one model for the object's and the calibration targets' pictures:
+// shot and read noise drawn from a table of standard normal samples, then 8-bit quantization.
+class SensorNoise {
+ public:
+  SensorNoise(int table_bits, std::uint64_t seed);
+  // `signal`: width x height expected values above black, in DN. Row v of picture
+  // `picture_index` reads its own run of the table, from splitmix64(picture_index * stride + v).
+  core::Image8 Expose(const std::vector<float>& signal, int width, int height, const SimCameraConfig& camera,
+                      std::uint64_t picture_index, std::uint64_t stride) const;
+
+ private:
+  std::vector<float> table_;  // standard normal samples
+};
+
 struct Lighting {
   bool laser_on = false;
   int laser_step = 0;
@@ -63,7 +77,7 @@ class SimRenderer {
   int width_, height_;
   std::vector<PixelView> view_;
   std::vector<std::vector<std::int32_t>> pixels_of_step_;  // pixels each sweep step can light
-  std::vector<float> noise_table_;                          // standard normal samples
+  SensorNoise sensor_{22, 12345};
   std::vector<float> speckle_;       // per pixel, mean 1 (speckle.h); empty when off
   std::uint64_t views_prepared_ = 0;  // a new pose draws a new speckle pattern
 };

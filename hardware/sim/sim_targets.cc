@@ -1,7 +1,6 @@
 #include "hardware/sim/sim_targets.h"
 
 #include <cmath>
-#include <random>
 
 #include "core/camera/camera_model.h"
 
@@ -9,16 +8,8 @@ namespace colorscan::hw::sim {
 namespace {
 
 constexpr float kBackAlbedo = 0.5f;    // the back of a plate, without pits
-constexpr int kNoiseTableBits = 20;
 constexpr double kSubsample[4] = {-0.375, -0.125, 0.125, 0.375};  // 4 x 4 samples per laser pixel
 constexpr int kEdgeSamples = 16;
-
-std::uint64_t Hash64(std::uint64_t x) {  // a 64-bit mixing function (splitmix64's finalizer)
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 // Where a ray (in target coordinates) meets plane A (y = 0) or B (x = 0) within the plate.
 bool HitPlane(const core::TwoPlaneTarget& t, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, int plane,
@@ -43,10 +34,6 @@ TargetRenderer::TargetRenderer(const SimRigConfig& rig, const core::Calibration&
   for (int v = 0; v < height_; ++v)
     for (int u = 0; u < width_; ++u)
       rays_in_camera_[std::size_t(v) * width_ + u] = core::PixelRay(truth_.camera, {double(u), double(v)});
-  std::mt19937_64 generator(4242);
-  std::normal_distribution<float> normal(0.f, 1.f);
-  noise_table_.resize(std::size_t{1} << kNoiseTableBits);
-  for (float& n : noise_table_) n = normal(generator);
 }
 
 int TargetRenderer::Channel(int u, int v) const {
@@ -179,26 +166,7 @@ std::vector<float> TargetRenderer::ExpectedSignal(const Lighting& lighting) cons
 }
 
 core::Image8 TargetRenderer::Render(const Lighting& lighting, std::uint64_t picture_index) const {
-  const std::vector<float> signal = ExpectedSignal(lighting);
-  const auto& cam = rig_.camera;
-  const float electrons_per_dn = float(cam.full_well_e / 255.0);
-  const std::size_t mask = noise_table_.size() - 1;
-  core::Image8 image(width_, height_, 1);
-#pragma omp parallel for schedule(static)
-  for (int v = 0; v < height_; ++v) {
-    std::size_t n = Hash64(picture_index * 7777781ull + std::uint64_t(v)) & mask;
-    std::uint8_t* out = image.row(v);
-    for (int u = 0; u < width_; ++u) {
-      float electrons = std::max(0.f, signal[std::size_t(v) * width_ + u]) * electrons_per_dn;
-      if (cam.noise) {
-        electrons += std::sqrt(electrons) * noise_table_[n] + float(cam.read_noise_e) * noise_table_[(n + 1) & mask];
-        n = (n + 2) & mask;
-      }
-      const float dn = float(cam.black_level_dn) + electrons / electrons_per_dn;
-      out[u] = static_cast<std::uint8_t>(std::clamp(std::nearbyint(dn), 0.f, 255.f));
-    }
-  }
-  return image;
+  return sensor_.Expose(ExpectedSignal(lighting), width_, height_, rig_.camera, picture_index, 7777781ull);
 }
 
 Eigen::Vector2d TargetRenderer::TruePixel(const Eigen::Vector3d& x_in_target_mm) const {

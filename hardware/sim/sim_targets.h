@@ -58,7 +58,7 @@ class TargetRenderer {
   std::vector<Eigen::Vector3d> rays_in_camera_;  // per pixel centre, (x, y, 1)
   TargetPlacement placement_;
   std::vector<PixelView> view_;
-  std::vector<float> noise_table_;
+  SensorNoise sensor_{20, 4242};
 };
 
 }  // namespace colorscan::hw::sim
