@@ -3,15 +3,14 @@
 // wrong type, missing, or huge. Each must exit 2 with a message naming what is wrong, write
 // nothing, and leave what was there untouched. One table; docs/reliability.md lists it.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include "core/io/atomic_file.h"
+#include "tests/app/cli_runner.h"
 
 namespace {
 
@@ -167,10 +166,6 @@ class BadInputEverywhere : public ::testing::TestWithParam<BadInput> {
     }
     return files;
   }
-  static std::string Read(const fs::path& path) {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), {}};
-  }
 
   static fs::path dir_;
 };
@@ -182,15 +177,12 @@ TEST_P(BadInputEverywhere, ExitsTwoNamesTheProblemAndChangesNothing) {
   for (std::size_t at = arguments.find('@'); at != std::string::npos; at = arguments.find('@', at))
     arguments.replace(at, 1, dir_.string());
   const auto before = Snapshot();
-  const std::string err = (dir_ / "stderr.txt").string();
-  // No terminal and no operator: a command that waited for one would hang the test (timeout).
-  const std::string command = "COLORSCAN_LOG_DIR=" + (fs::temp_directory_path() / ("colorscan_bad_input_logs_" +
-                              std::to_string(::getpid()))).string() + " " + COLORSCAN_CLI + std::string(" ") +
-                              arguments + " < /dev/null > " + (dir_ / "stdout.txt").string() + " 2> " + err;
-  const int status = std::system(command.c_str());
-  const std::string message = Read(err);
-  ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal: " << arguments;
-  EXPECT_EQ(WEXITSTATUS(status), 2) << arguments << "\n" << message;
+  // No terminal and no operator (RunCli's stdin is /dev/null): one that waited would hang the test.
+  const std::string log_dir = (fs::temp_directory_path() / ("colorscan_bad_input_logs_" + std::to_string(::getpid()))).string();
+  const colorscan::testing::CliRun run = colorscan::testing::RunCli(dir_, arguments, "COLORSCAN_LOG_DIR=" + log_dir);
+  const std::string& message = run.err;
+  ASSERT_FALSE(run.killed_by_signal) << "killed by a signal: " << arguments;
+  EXPECT_EQ(run.exit_code, 2) << arguments << "\n" << message;
   EXPECT_NE(message.find(GetParam().message), std::string::npos)
       << arguments << ": the message does not name '" << GetParam().message << "':\n" << message;
   EXPECT_EQ(message.find("terminate called"), std::string::npos) << message;

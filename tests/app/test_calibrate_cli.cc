@@ -2,7 +2,6 @@
 // nothing written, a camera-only file refused by scan, and `--images DIR` on photographs (here
 // the simulated camera's pictures, demosaiced and saved as PNG and JPEG like a camera app would).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,6 +15,7 @@
 #include "core/image/bayer.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
+#include "tests/app/cli_runner.h"
 
 namespace {
 
@@ -25,22 +25,14 @@ using namespace colorscan;
 class CalibrateCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("colorscan_calcli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = colorscan::testing::MakeTestFolder("colorscan_calcli");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   int Run(const std::string& arguments, std::string* err = nullptr) const {
-    const std::string err_file = (dir_ / "stderr.txt").string();
-    const std::string command = std::string(COLORSCAN_CLI) + " " + arguments + " > /dev/null 2> " + err_file;
-    const int status = std::system(command.c_str());
-    if (err) {
-      std::ifstream in(err_file);
-      *err = {std::istreambuf_iterator<char>(in), {}};
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const colorscan::testing::CliRun run = colorscan::testing::RunCli(dir_, arguments);
+    if (err) *err = run.err;
+    return run.exit_code;
   }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   fs::path dir_;

@@ -10,37 +10,21 @@
 
 #include "core/io/atomic_file.h"
 #include "core/io/ply.h"
+#include "tests/app/cli_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code;
-  std::string out, err;
-};
+using colorscan::testing::CliRun;
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("colorscan_cli_") + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = colorscan::testing::MakeTestFolder("colorscan_cli"); }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliRun RunCli(const std::string& arguments, const std::string& prefix = "") const {
-    const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
-    const std::string command = prefix + COLORSCAN_CLI + std::string(" ") + arguments + " > " + out + " 2> " + err;
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Read(out), Read(err)};
-  }
-  static std::string Read(const std::string& path) {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), {}};
-  }
+  CliRun RunCli(const std::string& arguments) const { return colorscan::testing::RunCli(dir_, arguments); }
+  static std::string Read(const std::string& path) { return colorscan::testing::ReadText(path); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
 
   fs::path dir_;
@@ -143,14 +127,9 @@ TEST_F(Cli, LineMethodAndLaserExposureAreChosenOnTheCommandLine) {
 
 TEST_F(Cli, InterruptStopsCleanlyWith130AndKeepsTheProjectReadable) {
   // SIGINT once the first frame is on disk, mid-way through a 20-frame scan.
-  const std::string command = std::string("exec ") + COLORSCAN_CLI + " scan --rig sim --frames 20 --stride 4 --quiet --out " +
-                              Path("p") + " > " + Path("out.txt") + " 2> " + Path("err.txt");
-  const pid_t pid = ::fork();
+  const pid_t pid = colorscan::testing::StartCli("scan --rig sim --frames 20 --stride 4 --quiet --out " + Path("p"),
+                                                 Path("out.txt"), Path("err.txt"));
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
   // Wait (at most 5 minutes, for a loaded machine) for the first frame, then interrupt.
   for (int i = 0; i < 3000 && !fs::exists(Path("p/frames/frame_000.ply")); ++i) ::usleep(100000);
   ASSERT_TRUE(fs::exists(Path("p/frames/frame_000.ply")));

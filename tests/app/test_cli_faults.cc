@@ -6,34 +6,25 @@
 // naming it, with nothing written.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <fcntl.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "app/project/project.h"
 #include "core/io/ply.h"
+#include "tests/app/cli_runner.h"
 
 namespace colorscan::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code;
-  std::string err;
-};
+using colorscan::testing::CliRun;
 
 class CliFaults : public ::testing::Test {
  protected:
   void SetUp() override {
-    base_ = fs::temp_directory_path() / ("colorscan_cli_faults_" + std::to_string(getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(base_);
-    fs::create_directories(base_);
+    base_ = colorscan::testing::MakeTestFolder("colorscan_cli_faults");
     project_ = (base_ / "project").string();
   }
   void TearDown() override { fs::remove_all(base_); }
@@ -41,27 +32,7 @@ class CliFaults : public ::testing::Test {
   // Runs colorscan-cli with `arguments`; a `file_size_limit` (bytes) > 0 is set on the child
   // as RLIMIT_FSIZE: any file it writes stops growing there, as on a full disk.
   CliRun Run(std::vector<std::string> arguments, rlim_t file_size_limit = 0) const {
-    const std::string err_path = (base_ / "stderr.txt").string();
-    arguments.insert(arguments.begin(), COLORSCAN_CLI);
-    std::vector<char*> argv;
-    for (auto& a : arguments) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const pid_t pid = fork();
-    if (pid == 0) {
-      const int out = open("/dev/null", O_WRONLY), err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(out, 1);
-      dup2(err, 2);
-      if (file_size_limit > 0) {
-        const rlimit limit{file_size_limit, file_size_limit};
-        setrlimit(RLIMIT_FSIZE, &limit);
-      }
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    std::ifstream in(err_path);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), {std::istreambuf_iterator<char>(in), {}}};
+    return colorscan::testing::RunCliArgs(base_, std::move(arguments), file_size_limit);
   }
 
   std::vector<std::string> Scan(const std::string& rig) const {

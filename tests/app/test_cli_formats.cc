@@ -1,8 +1,6 @@
 // export, info and reprocess as a user meets them: formats by name and extension, exit code 2
 // with the problem named on bad input, and nothing overwritten.
 #include <gtest/gtest.h>
-#include <unistd.h>
-#include <sys/wait.h>
 
 #include <filesystem>
 #include <fstream>
@@ -10,24 +8,19 @@
 #include "core/io/atomic_file.h"
 #include "core/io/model_file.h"
 #include "core/io/ply.h"
+#include "tests/app/cli_runner.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using colorscan::core::PointCloud;
 
-struct CliRun {
-  int exit_code;
-  std::string out, err;
-};
+using colorscan::testing::CliRun;
 
 class CliFormats : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("colorscan_clifmt_") + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = colorscan::testing::MakeTestFolder("colorscan_clifmt");
     PointCloud mesh;
     mesh.positions_mm = {{100, 200, 10}, {110, 200, 10}, {100, 220, 10}, {100, 200, 40}};
     mesh.colors = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, {10, 11, 12}};
@@ -35,12 +28,7 @@ class CliFormats : public ::testing::Test {
     colorscan::core::WritePly(Path("mesh.ply"), mesh);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  CliRun Run(const std::string& arguments) const {
-    const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
-    const int status = std::system((std::string(COLORSCAN_CLI) + " " + arguments + " > " + out + " 2> " + err).c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, colorscan::core::ReadWholeFile(out),
-            colorscan::core::ReadWholeFile(err)};
-  }
+  CliRun Run(const std::string& arguments) const { return colorscan::testing::RunCli(dir_, arguments); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   fs::path dir_;
 };

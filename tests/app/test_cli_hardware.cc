@@ -12,16 +12,14 @@
 
 #include "core/image/image_file.h"
 #include "core/io/atomic_file.h"
+#include "tests/app/cli_runner.h"
 #include "tests/hardware/fake_camera_process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code;
-  std::string out, err;
-};
+using colorscan::testing::CliRun;
 
 const char* const kSerial = "CSCLI01";
 
@@ -31,25 +29,11 @@ class HardwareCli : public ::testing::Test {
     fake_ = new colorscan::testing::FakeCameraProcess(COLORSCAN_FAKE_CAMERA, kSerial);
   }
   static void TearDownTestSuite() { delete fake_; }
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("colorscan_hwcli_") + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = colorscan::testing::MakeTestFolder("colorscan_hwcli"); }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliRun RunCli(const std::string& arguments, const std::string& prefix = "") const {
-    const std::string out = (dir_ / "stdout.txt").string(), err = (dir_ / "stderr.txt").string();
-    const std::string command = prefix + COLORSCAN_CLI + std::string(" ") + arguments + " > " + out + " 2> " + err;
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, Read(out), Read(err)};
-  }
-  static std::string Read(const std::string& path) {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), {}};
-  }
+  CliRun RunCli(const std::string& arguments) const { return colorscan::testing::RunCli(dir_, arguments); }
+  static std::string Read(const std::string& path) { return colorscan::testing::ReadText(path); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   static std::string Rig(const std::string& name) { return std::string(COLORSCAN_RESOURCE_DIR) + "/rigs/" + name; }
 
@@ -151,14 +135,9 @@ TEST_F(HardwareCli, AnAbsentCameraIsARuntimeErrorNotAHang) {
 TEST_F(HardwareCli, SigintAndSigtermStopAScanCleanly) {
   for (int signal : {SIGINT, SIGTERM}) {
     const std::string project = Path("p" + std::to_string(signal));
-    const std::string command = std::string("exec ") + COLORSCAN_CLI + " scan --rig sim --frames 50 --quiet --out " +
-                                project + " > " + Path("out.txt") + " 2> " + Path("err.txt");
-    const pid_t pid = ::fork();
+    const pid_t pid =
+        colorscan::testing::StartCli("scan --rig sim --frames 50 --quiet --out " + project, Path("out.txt"), Path("err.txt"));
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (!fs::exists(project + "/project.json") && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
