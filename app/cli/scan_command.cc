@@ -32,13 +32,22 @@ struct ScanArguments {
   std::vector<double> exposure_factors = {1, 4};
 };
 
-// The laser line method and the laser exposure control of `scan` (issue 4).
-void ApplyLineOptions(const ScanArguments& a, FrameScanOptions& frame) {
-  frame.pipeline.line.method = core::LineMethodFromName(a.line_method);
-  frame.laser_exposure.mode = core::ExposureModeFromName(a.laser_exposure);
-  frame.laser_exposure.multi_factors = a.exposure_factors;
+// The laser line method and the laser exposure control of `scan` (issue 4): from its options,
+// or from the project's plan when resuming, so every frame of a project is made alike.
+void ApplyLineOptions(const ScanPlan& plan, FrameScanOptions& frame) {
+  frame.pipeline.line.method = core::LineMethodFromName(plan.line_method);
+  frame.laser_exposure.mode = core::ExposureModeFromName(plan.laser_exposure);
+  frame.laser_exposure.multi_factors = plan.laser_exposure_factors;
   if (const std::string problem = frame.laser_exposure.Validate(); !problem.empty())
     throw core::InputError("--laser-exposure-factors: " + problem);
+}
+
+ScanPlan PlanOf(const ScanArguments& a) {
+  ScanPlan plan{a.frames, a.stride, a.seed, "", a.keep_raw};
+  plan.line_method = a.line_method;
+  plan.laser_exposure = a.laser_exposure;
+  plan.laser_exposure_factors = a.exposure_factors;
+  return plan;
 }
 
 int ReportScan(const ScanResult& result, const std::string& dir) {
@@ -72,6 +81,7 @@ int RunResume(const ScanArguments& a, core::Progress& progress) {
   ScanOptions options;
   options.frames = m.plan.frames;
   options.project_dir = a.resume;
+  ApplyLineOptions(m.plan, options.frame);
   options.frame.step_stride = m.plan.step_stride;
   options.first_frame = next;
   options.plan = m.plan;
@@ -93,8 +103,9 @@ int ScanOrResume(const ScanArguments& a) {
     throw core::InputError("--calibration " + a.calibration + ": it has no laser calibration yet (run calibrate laser)");
   if (!a.object.empty() && !std::filesystem::exists(a.object))
     throw core::InputError("--object " + a.object + ": no such file");
+  ScanPlan plan = PlanOf(a);
   FrameScanOptions frame;
-  ApplyLineOptions(a, frame);
+  ApplyLineOptions(plan, frame);
   if (std::filesystem::exists(a.out) && !std::filesystem::is_empty(a.out) && !a.force)
     throw core::InputError("--out " + a.out + ": the folder exists and is not empty (give --force to write into it)");
   hw::Rig rig = hw::OpenRig(a.rig, {a.object, a.seed});
@@ -121,8 +132,8 @@ int ScanOrResume(const ScanArguments& a) {
   options.frame = frame;
   options.frame.step_stride = a.stride;
   // The object by absolute path, so `scan --resume` finds it from any folder.
-  const std::string object = a.object.empty() ? "" : std::filesystem::absolute(a.object).string();
-  options.plan = {a.frames, a.stride, a.seed, object, a.keep_raw};
+  plan.object = a.object.empty() ? "" : std::filesystem::absolute(a.object).string();
+  options.plan = plan;
   return ReportScan(ScanProject(rig, calibration, hw::PersistentRigSpec(a.rig),
                                 a.calibration.empty() ? "simulator truth" : a.calibration, options, progress),
                     a.out);

@@ -2,10 +2,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 #include "core/common/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/json_fields.h"
+#include "core/laserline/laser_exposure.h"
+#include "core/laserline/laser_line.h"
 
 namespace colorscan::app {
 
@@ -46,9 +49,46 @@ void MigrateV1ToV2(Json& root) {
   root["version"] = 2;
 }
 
+// Version 2 did not record how the laser pictures were taken and read: the defaults of
+// `scan` (a project scanned with other options cannot be told apart; the frames on disk keep
+// what they were made with).
+void MigrateV2ToV3(Json& root) {
+  if (root.contains("scan") && root["scan"].is_object()) {
+    root["scan"]["line_method"] = "gaussian";
+    root["scan"]["laser_exposure"] = "fixed";
+    root["scan"]["laser_exposure_factors"] = {1, 4};
+  }
+  root["version"] = 3;
+}
+
 // Brings a manifest of any older version up to kVersion, one step at a time.
 void MigrateManifest(Json& root, int version) {
   if (version < 2) MigrateV1ToV2(root);
+  if (version < 3) MigrateV2ToV3(root);
+}
+
+// A name the scan's option takes, or the field named as wrong.
+std::string NameOf(const core::JsonFields& f, const Json& plan, const std::string& key,
+                   const std::function<void(const std::string&)>& check, const std::string& expected) {
+  const std::string name = f.String(f.Get(plan, key, "scan"), "scan." + key);
+  try {
+    check(name);
+  } catch (const core::InputError&) {
+    f.Fail("scan." + key, expected);
+  }
+  return name;
+}
+
+std::vector<double> ReadExposureFactors(const core::JsonFields& f, const Json& plan) {
+  const char* const kFactors = "1 to 8 factors, each above 0 and at most 1000";
+  const Json& list = f.Get(plan, "laser_exposure_factors", "scan");
+  if (!list.is_array() || list.empty() || list.size() > 8) f.Fail("scan.laser_exposure_factors", kFactors);
+  core::LaserExposurePlan exposure;  // its rules are the scan's (--laser-exposure-factors)
+  exposure.multi_factors.clear();
+  for (std::size_t i = 0; i < list.size(); ++i)
+    exposure.multi_factors.push_back(f.Number(list[i], "scan.laser_exposure_factors[" + std::to_string(i) + "]"));
+  if (const std::string problem = exposure.Validate(); !problem.empty()) f.Fail("scan.laser_exposure_factors", kFactors);
+  return exposure.multi_factors;
 }
 
 ScanPlan ReadPlan(const core::JsonFields& f, const Json& plan) {
@@ -58,6 +98,11 @@ ScanPlan ReadPlan(const core::JsonFields& f, const Json& plan) {
   p.seed = unsigned(f.NumberIn(f.Get(plan, "seed", "scan"), "scan.seed", 0, 4294967295.0));
   p.object = f.String(f.Get(plan, "object", "scan"), "scan.object");
   p.keep_raw = f.Bool(f.Get(plan, "keep_raw", "scan"), "scan.keep_raw");
+  p.line_method = NameOf(f, plan, "line_method", [](const std::string& n) { core::LineMethodFromName(n); },
+                         "gaussian, cog or steger");
+  p.laser_exposure = NameOf(f, plan, "laser_exposure", [](const std::string& n) { core::ExposureModeFromName(n); },
+                            "fixed, auto or multi");
+  p.laser_exposure_factors = ReadExposureFactors(f, plan);
   return p;
 }
 
@@ -78,7 +123,8 @@ void WriteManifest(const std::string& project_dir, const ProjectManifest& manife
   }
   const ScanPlan& p = manifest.plan;
   const Json plan = {{"frames", p.frames}, {"step_stride", p.step_stride}, {"seed", p.seed}, {"object", p.object},
-                     {"keep_raw", p.keep_raw}};
+                     {"keep_raw", p.keep_raw}, {"line_method", p.line_method},
+                     {"laser_exposure", p.laser_exposure}, {"laser_exposure_factors", p.laser_exposure_factors}};
   const Json root = {{"format", "colorscan-project"},
                      {"version", ProjectManifest::kVersion},
                      {"rig", manifest.rig},

@@ -17,6 +17,11 @@ struct ScanPlan {
   unsigned seed = 1;       // simulated rigs: noise and object placement
   std::string object;      // simulated rigs: the mesh put into the rig ("" = the built-in one)
   bool keep_raw = false;   // raw pictures kept for `reprocess` (docs/project-format.md)
+  // Version 3: how the laser pictures were taken and read, so a resumed frame is made like the
+  // others (--line-method, --laser-exposure, --laser-exposure-factors).
+  std::string line_method = "gaussian";
+  std::string laser_exposure = "fixed";
+  std::vector<double> laser_exposure_factors = {1, 4};
 };
 
 struct FrameRecord {
@@ -24,7 +29,8 @@ struct FrameRecord {
   std::string file;             // relative to the project folder
   std::size_t points = 0;
   int first_step = 0, step_count = 0;
-  double color_exposure_us = 0, laser_exposure_us = 0;
+  double color_exposure_us = 0;  // the color picture's
+  double laser_exposure_us = 0;  // the laser pictures' mean (auto/multi vary it; multi: the base pictures)
   double scan_seconds = 0;
   std::string raw_file;         // relative; "" when the raw pictures were not kept
 };
@@ -32,8 +38,9 @@ struct FrameRecord {
 struct ProjectManifest {
   // 1: the spine's layout. 2: adds "scan" (the plan) and each frame's "raw" file. Older
   // manifests are migrated forward on reading (MigrateManifest in project.cc); newer ones are
-  // refused, never misread.
-  static constexpr int kVersion = 2;
+  // refused, never misread. 3: adds the plan's line_method, laser_exposure and
+  // laser_exposure_factors.
+  static constexpr int kVersion = 3;
   std::string rig;
   std::string calibration_file = "calibration.json";
   std::string calibration_source;  // "simulator truth" or the path it was copied from

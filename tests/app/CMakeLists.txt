@@ -69,3 +69,7 @@ target_compile_definitions(test_bad_input PRIVATE COLORSCAN_CLI="$<TARGET_FILE:c
 add_dependencies(test_bad_input colorscan-cli)
 # Laser exposure control in a scan (issue 4): three frames on the simulated rig.
 colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+# `scan --resume` keeps the line method and the laser exposure of the scan it carries on.
+colorscan_test(test_resume_settings SOURCES test_resume_settings.cc LIBS colorscan_app LABELS cli)
+target_compile_definitions(test_resume_settings PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_resume_settings colorscan-cli)

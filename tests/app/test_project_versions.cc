@@ -58,8 +58,21 @@ TEST_F(ProjectDir, RecoveryWritesAMigratedManifestAsTheCurrentVersion) {
   WriteFrame(0, 3);
   const RecoveryReport r = RecoverProject(dir_);
   EXPECT_TRUE(r.manifest_rewritten);
-  EXPECT_NE(core::ReadWholeFile(dir_ + "/project.json").find("\"version\": 2"), std::string::npos);
-  EXPECT_EQ(ReadManifest(dir_).read_from_version, 2);
+  EXPECT_NE(core::ReadWholeFile(dir_ + "/project.json").find("\"version\": 3"), std::string::npos);
+  EXPECT_EQ(ReadManifest(dir_).read_from_version, 3);
+}
+
+// Version 2 kept no line method or laser exposure: it is read as scanned with scan's defaults.
+TEST_F(ProjectDir, AVersion2ManifestIsMigratedWithTheDefaultLineMethodAndExposure) {
+  Write("project.json", R"({"format": "colorscan-project", "version": 2, "rig": "sim", "calibration": "c.json",
+                            "scan": {"frames": 3, "step_stride": 2, "seed": 5, "object": "", "keep_raw": false},
+                            "frames": []})");
+  const ProjectManifest m = ReadManifest(dir_);
+  EXPECT_EQ(m.read_from_version, 2);
+  EXPECT_EQ(m.plan.frames, 3);
+  EXPECT_EQ(m.plan.line_method, "gaussian");
+  EXPECT_EQ(m.plan.laser_exposure, "fixed");
+  EXPECT_EQ(m.plan.laser_exposure_factors, (std::vector<double>{1, 4}));
 }
 
 TEST_F(ProjectDir, AManifestOfAnotherFormatOrAWrongTypeIsNamed) {
