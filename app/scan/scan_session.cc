@@ -140,6 +140,31 @@ core::OrganizedFrame ScanFrame(hw::Rig& rig, const core::Calibration& calibratio
 
 namespace {
 
+// The exposures a frame's pictures were taken at, for its record: the color picture's, and the
+// mean of the laser pictures' (auto and multi exposure change it step by step; multi: the base
+// picture of each step). Watches the pictures through the frame's callbacks, keeping any there.
+struct FrameExposures {
+  double color_us = 0, laser_sum_us = 0;
+  int laser_pictures = 0;
+
+  void Watch(FrameScanOptions& options) {
+    options.on_color_picture = [this, next = options.on_color_picture](const hw::Picture& p) {
+      color_us = p.exposure_us;
+      if (next) next(p);
+    };
+    options.on_laser_picture = [this, next = options.on_laser_picture](int step, const hw::Picture& p) {
+      laser_sum_us += p.exposure_us;
+      ++laser_pictures;
+      if (next) next(step, p);
+    };
+  }
+  // A camera that does not report a picture's exposure: its setting now (the color one).
+  void Record(FrameRecord& record, double camera_us) const {
+    record.color_exposure_us = color_us > 0 ? color_us : camera_us;
+    record.laser_exposure_us = laser_pictures > 0 && laser_sum_us > 0 ? laser_sum_us / laser_pictures : camera_us;
+  }
+};
+
 // Scans frame `index` and saves it (raw pictures, points, then the manifest naming them).
 // Returns false when cancelled: nothing of the frame is saved.
 bool ScanAndSaveFrame(hw::Rig& rig, const core::Calibration& calibration, const ScanOptions& options, int index,
@@ -156,6 +181,8 @@ bool ScanAndSaveFrame(hw::Rig& rig, const core::Calibration& calibration, const 
     frame_options.on_color_picture = [&raw](const hw::Picture& p) { raw->SetColor(p); };
     frame_options.on_laser_picture = [&raw](int step, const hw::Picture& p) { raw->AddLaser(step, p); };
   }
+  FrameExposures exposures;
+  exposures.Watch(frame_options);
   const core::OrganizedFrame frame = ScanFrame(rig, calibration, frame_options, progress, &cancelled);
   if (cancelled) return false;
   // Steps lost during the sweep put every laser plane after them in the wrong place: such a
@@ -174,7 +201,7 @@ bool ScanAndSaveFrame(hw::Rig& rig, const core::Calibration& calibration, const 
   record.points = cloud.size();
   record.first_step = rig.sweep.first_step;
   record.step_count = rig.sweep.step_count;
-  record.color_exposure_us = record.laser_exposure_us = rig.camera->ExposureUs();
+  exposures.Record(record, rig.camera->ExposureUs());
   record.scan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest.frames.push_back(record);
   WriteManifest(dir, manifest);

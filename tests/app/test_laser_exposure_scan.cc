@@ -75,5 +75,38 @@ TEST(LaserExposureScan, AnInvalidPlanIsRefusedBeforeTheLaserIsOn) {
   EXPECT_FALSE(rig.laser->IsOn());
 }
 
+// The project's record of a frame says what its pictures were taken at: the color picture at
+// the rig's exposure, the laser pictures at the mean of their own, which auto exposure raised
+// above the rig's for this weak laser (it was the camera's setting after the sweep before).
+TEST(LaserExposureScan, TheFrameRecordHoldsTheLaserPicturesExposure) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("colorscan_exposure_record_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream((dir / "rig.json").string()) << R"({"format": "colorscan-rig", "version": 1, "laser": {"peak_dn": 42}})";
+  hw::Rig rig = hw::OpenRig((dir / "rig.json").string());
+  const double rig_exposure_us = rig.camera->ExposureUs();
+  ScanOptions options;
+  options.project_dir = (dir / "p").string();
+  options.frame.step_stride = 12;
+  options.frame.laser_exposure.mode = core::ExposureMode::kAuto;
+  double sum_us = 0;
+  int pictures = 0;
+  options.frame.on_laser_picture = [&](int, const hw::Picture& p) {
+    sum_us += p.exposure_us;
+    ++pictures;
+  };
+  core::SilentProgress progress;
+  const ScanResult result = ScanProject(rig, rig.simulation->true_calibration(), "rig.json", "simulator truth", options, progress);
+  const ProjectManifest back = ReadManifest(options.project_dir);
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(back.frames.size(), 1u);
+  ASSERT_GT(pictures, 0);  // the scan's own callback still saw every laser picture
+  EXPECT_DOUBLE_EQ(back.frames[0].color_exposure_us, rig_exposure_us);
+  EXPECT_NEAR(back.frames[0].laser_exposure_us, sum_us / pictures, 1e-6 * rig_exposure_us);
+  EXPECT_GT(back.frames[0].laser_exposure_us, 1.5 * rig_exposure_us);
+  EXPECT_EQ(result.manifest.frames[0].laser_exposure_us, back.frames[0].laser_exposure_us);
+}
+
 }  // namespace
 }  // namespace colorscan::app
