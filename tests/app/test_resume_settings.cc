@@ -75,26 +75,29 @@ TEST_F(ResumeSettings, AResumedScanUsesTheStoredLineMethodAndLaserExposure) {
 
 // A plan naming a line method or exposure colorscan does not know is refused by name.
 TEST_F(ResumeSettings, AnUnknownStoredMethodIsRefusedNamingTheField) {
-  ProjectManifest m;
-  m.rig = "sim";
-  m.plan.frames = 1;
-  m.plan.line_method = "hough";
-  WriteManifest(dir_.string(), m);
-  try {
-    ReadManifest(dir_.string());
-    ADD_FAILURE() << "read a plan with line_method \"hough\"";
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("scan.line_method"), std::string::npos) << e.what();
-  }
-  m.plan.line_method = "cog";
-  m.plan.laser_exposure_factors = {};
-  WriteManifest(dir_.string(), m);
-  try {
-    ReadManifest(dir_.string());
-    ADD_FAILURE() << "read a plan without exposure factors";
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("scan.laser_exposure_factors"), std::string::npos) << e.what();
-  }
+  const auto expect_refused_naming = [this](const ScanPlan& plan, const std::string& field) {
+    ProjectManifest m;
+    m.rig = "sim";
+    m.plan = plan;
+    WriteManifest(dir_.string(), m);
+    try {
+      ReadManifest(dir_.string());
+      ADD_FAILURE() << "read a plan with a bad " << field;
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  ScanPlan plan;
+  plan.line_method = "hough";
+  expect_refused_naming(plan, "'scan.line_method'");
+  plan.line_method = "cog";
+  plan.laser_exposure = "sometimes";
+  expect_refused_naming(plan, "'scan.laser_exposure'");
+  plan.laser_exposure = "multi";
+  plan.laser_exposure_factors = {};
+  expect_refused_naming(plan, "'scan.laser_exposure_factors'");
+  plan.laser_exposure_factors = {1, 0};
+  expect_refused_naming(plan, "'scan.laser_exposure_factors'");
 }
 
 }  // namespace
