@@ -31,3 +31,5 @@ target_sources(colorscan_app PRIVATE support/support_bundle.cc)
 set_source_files_properties(support/support_bundle.cc PROPERTIES COMPILE_DEFINITIONS COLORSCAN_VERSION="${PROJECT_VERSION}")
 # Laser exposure control in a scan (issue 4).
 target_sources(colorscan_app PRIVATE scan/laser_exposure_control.cc)
+# The calibration check on a sphere bar or a flat plate (VDI/VDE 2634 part 2, issue 3 item 9).
+target_sources(colorscan_app PRIVATE calibration/artifact_check.cc)

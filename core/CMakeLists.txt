@@ -86,3 +86,17 @@ find_package(ZLIB REQUIRED)
 colorscan_library(colorscan_log log/session_log.cc log/library_versions.cc io/tar_gz.cc)
 target_link_libraries(colorscan_log PRIVATE spdlog::spdlog ZLIB::ZLIB opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_link_libraries(colorscan_core PUBLIC colorscan_log)
+# The check artifacts of VDI/VDE 2634 part 2 (evaluation/artifact.cc), compiled in from their
+# documented JSON, and the check's fits and figures (docs/calibration.md, "Checking").
+foreach(ARTIFACT sphere-bar flat-plate)
+  string(REPLACE "-" "_" ARTIFACT_ID ${ARTIFACT})
+  set(ARTIFACT_INC ${CMAKE_CURRENT_BINARY_DIR}/generated/${ARTIFACT_ID}_artifact.inc)
+  add_custom_command(
+    OUTPUT ${ARTIFACT_INC}
+    COMMAND ${CMAKE_COMMAND} -DIN=${COLORSCAN_RESOURCE_DIR}/artifacts/${ARTIFACT}.json -DOUT=${ARTIFACT_INC}
+            -P ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
+    DEPENDS ${COLORSCAN_RESOURCE_DIR}/artifacts/${ARTIFACT}.json ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
+    COMMENT "Embedding resources/artifacts/${ARTIFACT}.json")
+  target_sources(colorscan_core PRIVATE ${ARTIFACT_INC})
+endforeach()
+target_sources(colorscan_core PRIVATE evaluation/artifact.cc evaluation/shape_fit.cc evaluation/vdi2634.cc)

@@ -29,6 +29,7 @@ colorscan_library(colorscan_hardware
   safety/alignment_mode.cc
   safety/laser_watchdog.cc
   sim/builtin_objects.cc
+  sim/builtin_artifacts.cc
   sim/builtin_objects_hard.cc
   sim/line_truth.cc
   sim/ray_scene.cc

@@ -17,3 +17,5 @@ add_executable(colorscan-cli
 target_link_libraries(colorscan-cli PRIVATE colorscan_app CLI11::CLI11)
 colorscan_warnings(colorscan-cli)
 install(TARGETS colorscan-cli RUNTIME DESTINATION bin)
+# `colorscan-cli check` (the calibration check on an artifact, docs/calibration.md).
+target_sources(colorscan-cli PRIVATE check_command.cc)

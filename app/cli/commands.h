@@ -19,5 +19,6 @@ void AddRigCommand(CLI::App& app, Runner& run);  // rig check
 void AddCalibrateCommand(CLI::App& app, Runner& run);
 void AddMergeCommand(CLI::App& app, Runner& run);
 void AddSupportBundleCommand(CLI::App& app, Runner& run);
+void AddCheckCommand(CLI::App& app, Runner& run);  // the calibration check (artifacts)
 
 }  // namespace colorscan::app::cli

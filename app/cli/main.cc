@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   app::cli::AddCalibrateCommand(app, run);
   app::cli::AddMergeCommand(app, run);
   app::cli::AddSupportBundleCommand(app, run);
+  app::cli::AddCheckCommand(app, run);
   if (RefuseUnknownCommand(app, argc, argv)) return 2;
   try {
     app.parse(argc, argv);

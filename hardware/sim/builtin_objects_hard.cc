@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "hardware/sim/builtin_objects.h"
+#include "hardware/sim/builtin_artifacts.h"
 
 #include "core/common/errors.h"
 #include "hardware/sim/sim_rig_config.h"
@@ -125,12 +126,14 @@ core::TriangleMesh MakeDarkVase() {
   return StarShapedMesh(300, 460, VaseRadius, VaseColor);
 }
 
-bool IsBuiltinObject(const std::string& name) { return name == "figurine" || name == "pebble" || name == "dark-vase"; }
+bool IsBuiltinObject(const std::string& name) { return name == "figurine" || name == "pebble" || name == "dark-vase" ||
+                                                    IsBuiltinArtifact(name); }
 
 core::TriangleMesh MakeBuiltinObject(const std::string& name) {
   if (name == "figurine") return MakeFigurine();
   if (name == "pebble") return MakePebble();
   if (name == "dark-vase") return MakeDarkVase();
+  if (IsBuiltinArtifact(name)) return MakeBuiltinArtifact(name);  // the check's sphere bar and flat plate
   throw core::InputError("unknown built-in object '" + name + "' (expected figurine, pebble or dark-vase)");
 }
 

@@ -11,6 +11,7 @@
 #include "core/io/mesh_file.h"
 #include "core/io/ply.h"
 #include "hardware/sim/builtin_objects.h"
+#include "hardware/sim/builtin_artifacts.h"
 #include "hardware/sim/ray_scene.h"
 #include "hardware/sim/sim_renderer.h"
 #include "hardware/sim/speckle.h"
@@ -133,6 +134,7 @@ void SimWorld::WriteGroundTruth(const std::string& directory, int frame_count) c
   core::WritePlyMesh(directory + "/object.ply", object_);
   if (support_) core::WritePlyMesh(directory + "/support.ply", *support_);
   WriteSpeckleTruth(directory + "/speckle.json", rig_, truth_);
+  if (IsBuiltinArtifact(rig_.object)) WriteArtifactTruth(directory + "/artifact.json", BuiltinArtifactTruth(rig_.object));
   nlohmann::json frames = nlohmann::json::array();
   const Eigen::Isometry3d world_from_object_0 = WorldFromObject(0);
   for (int i = 0; i < frame_count; ++i) {

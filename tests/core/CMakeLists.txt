@@ -29,3 +29,5 @@ colorscan_test(test_registration
 # The session log alone (it links only colorscan_log), so it also builds quickly under ThreadSanitizer.
 colorscan_test(test_session_log SOURCES test_session_log.cc LIBS colorscan_log LABELS core)
 target_link_libraries(test_session_log PRIVATE Threads::Threads)
+# The calibration check's figures (VDI/VDE 2634 part 2) and artifact files, on synthetic points.
+colorscan_test(test_vdi2634 SOURCES test_vdi2634.cc LIBS colorscan_core LABELS core)
