@@ -58,7 +58,7 @@ nlohmann::json SphereJson(const core::SphereFigures& s) {
   const Eigen::Vector3d& c = s.fit.center_mm;
   return {{"center_mm", {c.x(), c.y(), c.z()}}, {"diameter_mm", 2 * s.fit.radius_mm},
           {"calibrated_diameter_mm", s.calibrated_diameter_mm}, {"points_used", s.points_used},
-          {"points_removed", s.points_removed}, {"PF_mm", s.form_error_mm}, {"PS_mm", s.size_error_mm}};
+          {"points_removed", s.points_removed}, {"rms_mm", s.rms_mm}, {"PF_mm", s.form_error_mm}, {"PS_mm", s.size_error_mm}};
 }
 
 }  // namespace
@@ -120,11 +120,12 @@ std::string CheckReportText(const ArtifactCheckReport& r) {
         << ")\n";
     for (int s = 0; s < 2; ++s)
       out << "    sphere " << s + 1 << ": diameter " << 2 * p.spheres[s].fit.radius_mm << " mm, PF "
-          << Millimetres(p.spheres[s].form_error_mm) << ", PS " << Millimetres(p.spheres[s].size_error_mm) << ", "
+          << Millimetres(p.spheres[s].form_error_mm) << " (residual RMS " << p.spheres[s].rms_mm << " mm), PS " << Millimetres(p.spheres[s].size_error_mm) << ", "
           << p.spheres[s].points_used << " points (" << p.spheres[s].points_removed << " removed as 0.3 % outliers)\n";
   }
   for (std::size_t i = 0; i < r.plate.size(); ++i)
-    out << "  position " << i + 1 << ": F " << Millimetres(r.plate[i].flatness_error_mm) << ", " << r.plate[i].points_used
+    out << "  position " << i + 1 << ": F " << Millimetres(r.plate[i].flatness_error_mm) << " (residual RMS "
+        << r.plate[i].rms_mm << " mm), " << r.plate[i].points_used
         << " points (" << r.plate[i].points_removed << " removed as 0.3 % outliers)\n";
   for (const auto& f : r.figures) {
     out << "  " << f.symbol << " (" << f.name << "): " << Millimetres(f.value_mm);
@@ -143,7 +144,7 @@ std::string CheckReportJson(const ArtifactCheckReport& r) {
   for (const auto& p : r.plate)
     positions.push_back({{"plane", {p.plane(0), p.plane(1), p.plane(2), p.plane(3)}},
                          {"points_used", p.points_used}, {"points_removed", p.points_removed},
-                         {"F_mm", p.flatness_error_mm}});
+                         {"rms_mm", p.rms_mm}, {"F_mm", p.flatness_error_mm}});
   nlohmann::json figures = nlohmann::json::object();
   for (const auto& f : r.figures) {
     figures[f.symbol] = {{"name", f.name}, {"value_mm", f.value_mm}, {"passed", f.Passed()}};

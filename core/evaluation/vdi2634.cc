@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/calibration/laser_plane_calibration.h"
 #include "core/common/errors.h"
 
@@ -31,6 +33,12 @@ Points WithoutOutliers(const Points& points, double share, const SignedDistance&
   Points kept;
   for (std::size_t i = 0; i + drop < order.size(); ++i) kept.push_back(points[order[i].second]);
   return kept;
+}
+
+double Rms(const Points& points, const SignedDistance& distance) {
+  double sum = 0;
+  for (const auto& p : points) sum += distance(p) * distance(p);
+  return points.empty() ? 0 : std::sqrt(sum / points.size());
 }
 
 double Range(const Points& points, const SignedDistance& distance) {
@@ -61,7 +69,9 @@ SphereFigures MeasureSphere(const Points& points, const Sphere& found, double ca
   figures.fit = FitSphereLeastSquares(used, fit);
   figures.points_used = used.size();
   figures.calibrated_diameter_mm = calibrated_diameter_mm;
-  figures.form_error_mm = Range(used, [&](const Eigen::Vector3d& p) { return figures.fit.SignedDistance(p); });
+  const SignedDistance residual = [&](const Eigen::Vector3d& p) { return figures.fit.SignedDistance(p); };
+  figures.rms_mm = Rms(used, residual);
+  figures.form_error_mm = Range(used, residual);
   figures.size_error_mm = 2 * figures.fit.radius_mm - calibrated_diameter_mm;
   return figures;
 }
@@ -75,6 +85,31 @@ Sphere FindSphere(const Points& points, double calibrated_diameter_mm, const Che
     throw RuntimeError("check: no sphere of about " + std::to_string(calibrated_diameter_mm) +
                        " mm diameter found in the scan (sphere " + std::to_string(which + 1) + " of the bar)");
   return *s;
+}
+
+// The points of a plane's face more than margin_mm inside its outline: the extent of the
+// points along the face's two principal directions (a rectangular plate in any orientation).
+Points InsideOutline(const Points& face, const Eigen::Vector4d& plane, double margin_mm) {
+  if (margin_mm <= 0 || face.empty()) return face;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : face) mean += p;
+  mean /= double(face.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : face) scatter += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  const Eigen::Vector3d u = eigen.eigenvectors().col(2), v = plane.head<3>().cross(u).normalized();
+  Eigen::Vector2d low = Eigen::Vector2d::Constant(1e300), high = -low;
+  for (const auto& p : face) {
+    const Eigen::Vector2d q((p - mean).dot(u), (p - mean).dot(v));
+    low = low.cwiseMin(q);
+    high = high.cwiseMax(q);
+  }
+  Points inside;
+  for (const auto& p : face) {
+    const Eigen::Vector2d q((p - mean).dot(u), (p - mean).dot(v));
+    if (((q - low).array() > margin_mm).all() && ((high - q).array() > margin_mm).all()) inside.push_back(p);
+  }
+  return inside;
 }
 
 }  // namespace
@@ -114,9 +149,14 @@ PlateFigures MeasureFlatPlate(const Points& points, const CheckArtifact& plate, 
                          std::to_string(options.min_points) + " are needed)");
     plane = FitPlaneTls(near, &rms_mm);
   }
+  near = InsideOutline(near, plane, options.edge_margin_mm);
+  if (near.size() < options.min_points)
+    throw RuntimeError("check: the flat plate has only " + std::to_string(near.size()) + " scanned points inside " +
+                       std::to_string(options.edge_margin_mm) + " mm of its edges");
+  plane = FitPlaneTls(near, &rms_mm);
   PlateFigures figures;
   const Points used = WithoutOutliers(near, options.outlier_share, distance_to(plane), &figures.points_removed);
-  figures.plane = FitPlaneTls(used, &rms_mm);
+  figures.plane = FitPlaneTls(used, &figures.rms_mm);
   figures.points_used = used.size();
   figures.flatness_error_mm = Range(used, distance_to(figures.plane));
   return figures;

@@ -9,7 +9,10 @@
 // calibrated one) or the plate's plane among all the scan's points; the points within
 // `band_mm` of it are fitted by least squares, selected again around that fit and refitted;
 // then the guideline's outlier allowance removes the 0.3 % of them with the largest residual
-// and the final fit gives the figures. So a residual beyond band_mm is never seen: PF and F
+// and the final fit gives the figures. On the plate, the points within edge_margin_mm of the
+// measured face's outline (its extent along the face's two principal directions) are left out
+// first: at an edge the laser line falls partly off the face and its points sink by up to
+// 0.5 mm, which is the edge's shape, not the face's flatness. So a residual beyond band_mm is never seen: PF and F
 // are at most 2 band_mm, and a figure near that bound means the band hid part of the error.
 
 #include <array>
@@ -25,6 +28,7 @@ namespace colorscan::core {
 struct CheckFitOptions {
   double band_mm = 0.5;           // points this close to the robust shape are the shape's
   double outlier_share = 0.003;   // the guideline's allowance: 0.3 % of the points; 0 keeps all
+  double edge_margin_mm = 2.0;    // the plate: its face's points this close to its outline are left out
   std::size_t min_points = 200;   // fewer points on a sphere or the plate: not measured
   RansacOptions ransac;
 };
@@ -33,6 +37,7 @@ struct SphereFigures {
   Sphere fit;
   std::size_t points_used = 0, points_removed = 0;  // removed: the 0.3 % outliers
   double calibrated_diameter_mm = 0;
+  double rms_mm = 0;         // of the radial residuals (how much of PF is noise)
   double form_error_mm = 0;  // PF
   double size_error_mm = 0;  // PS
 };
@@ -46,6 +51,7 @@ struct SphereBarFigures {
 struct PlateFigures {
   Eigen::Vector4d plane = Eigen::Vector4d::Zero();  // (n, d), n.p + d = 0
   std::size_t points_used = 0, points_removed = 0;
+  double rms_mm = 0;             // of the signed distances
   double flatness_error_mm = 0;  // F
 };
 

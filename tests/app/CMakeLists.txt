@@ -69,3 +69,5 @@ target_compile_definitions(test_bad_input PRIVATE COLORSCAN_CLI="$<TARGET_FILE:c
 add_dependencies(test_bad_input colorscan-cli)
 # Laser exposure control in a scan (issue 4): three frames on the simulated rig.
 colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+# The calibration check on the simulated sphere bar and flat plate (VDI/VDE 2634 part 2).
+colorscan_test(test_artifact_check SOURCES test_artifact_check.cc LIBS colorscan_app LABELS app)

@@ -1,6 +1,7 @@
 // The VDI/VDE 2634-2 figures and the artifact file on synthetic points with known answers.
 #include <random>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "core/common/errors.h"
@@ -78,28 +79,34 @@ TEST(Vdi2634, TheOutlierAllowanceRemovesThreeInAThousand) {
   const auto spiked = [&](const SphereBarFigures& f) { return f.spheres[f.spheres[0].fit.center_mm.y() < 30 ? 0 : 1]; };
   EXPECT_GT(spiked(raw).form_error_mm, 0.4);             // the spikes set the range
   EXPECT_EQ(spiked(allowed).points_removed, 3u);        // floor(0.003 * 1000)
-  EXPECT_LE(spiked(allowed).form_error_mm, 0.02 + 1e-9);  // what is left: the +-0.01 mm noise
+  // What is left: the +-0.01 mm noise (a range of 0.02) seen from a fit a few um off the truth.
+  EXPECT_LE(spiked(allowed).form_error_mm, 0.025);
 }
 
 TEST(Vdi2634, FlatnessIsTheRangeAboutTheBestPlane) {
-  // A tilted plane with one ridge line 0.06 mm high: the range about the fitted plane is 0.06
-  // less the small shift of the plane toward the ridge.
+  // A tilted plane with a ridge line 0.06 mm high through its middle: the range about the fitted
+  // plane is 0.06. One edge line sinks 0.4 mm (as a laser line falling off an edge does): it
+  // lies within the edge margin and is not the face's flatness.
   Points points;
   const Eigen::Vector3d normal = Eigen::Vector3d(0.2, -0.1, 1).normalized();
   const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
   for (double x = -40; x <= 40; x += 0.5)
     for (double y = -30; y <= 30; y += 0.5)
-      points.push_back(Eigen::Vector3d(3, 4, 50) + x * u + y * v + (std::abs(x) < 0.1 ? 0.06 : 0.0) * normal);
+      points.push_back(Eigen::Vector3d(3, 4, 50) + x * u + y * v +
+                       (std::abs(x) < 0.1 ? 0.06 : x > 39.9 ? -0.4 : 0.0) * normal);  // and a sunk edge
   AddFloor(points, 0, 0, 0, 60, 1.0);  // a parallel-ish surface 50 mm below: not the plate
   CheckArtifact plate;
   plate.type = CheckArtifact::Type::kFlatPlate;
   plate.name = "test plate";
   CheckFitOptions options;
   options.outlier_share = 0;
+  options.edge_margin_mm = 2.2;  // between grid lines: |x| < 37.8, |y| < 27.8 stay
   const PlateFigures f = MeasureFlatPlate(points, plate, options);
   EXPECT_NEAR(f.flatness_error_mm, 0.06, 0.002);
   EXPECT_NEAR(std::abs(f.plane.head<3>().dot(normal)), 1.0, 1e-8);
-  EXPECT_EQ(f.points_used, 161u * 121u);
+  EXPECT_EQ(f.points_used, 151u * 111u);
+  options.edge_margin_mm = 0;  // the whole face: the sunk edge sets the range
+  EXPECT_NEAR(MeasureFlatPlate(points, plate, options).flatness_error_mm, 0.46, 0.01);
 }
 
 TEST(Vdi2634, ASphereThatIsNotThereIsNamed) {
