@@ -2,6 +2,7 @@
 // part 2; docs/calibration.md, "Checking a calibration").
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "app/calibration/artifact_check.h"
 #include "app/cli/commands.h"
@@ -26,24 +27,30 @@ struct CheckArguments {
   bool quiet = false;
 };
 
-core::Calibration CalibrationForRig(const CheckArguments& a, const hw::Rig& rig) {
-  if (a.calibration.empty()) {
+// The calibration file is read before the rig opens (bad input fails at once); a simulated
+// rig without one uses its true calibration.
+std::optional<core::Calibration> ReadCalibrationFile(const CheckArguments& a) {
+  if (a.calibration.empty()) return std::nullopt;
+  core::Calibration calibration = core::ReadCalibration(a.calibration);
+  if (calibration.laser.empty())
+    throw core::InputError("--calibration " + a.calibration + ": it has no laser calibration yet (run calibrate laser)");
+  return calibration;
+}
+
+core::Calibration CalibrationForRig(const CheckArguments& a, std::optional<core::Calibration> file, const hw::Rig& rig) {
+  if (!file) {
     if (!rig.simulation)
       throw core::InputError("--calibration is required for a real rig (only a simulated rig has a true calibration)");
     return rig.simulation->true_calibration();
   }
-  core::Calibration calibration = core::ReadCalibration(a.calibration);
-  if (calibration.laser.empty())
-    throw core::InputError("--calibration " + a.calibration + ": it has no laser calibration yet (run calibrate laser)");
-  if (calibration.camera.width_px != rig.camera->WidthPx() || calibration.camera.height_px != rig.camera->HeightPx())
-    throw core::InputError("--calibration " + a.calibration + ": it is for a " +
-                           std::to_string(calibration.camera.width_px) + "x" +
-                           std::to_string(calibration.camera.height_px) + " camera, not the rig's");
-  return calibration;
+  if (file->camera.width_px != rig.camera->WidthPx() || file->camera.height_px != rig.camera->HeightPx())
+    throw core::InputError("--calibration " + a.calibration + ": it is for a " + std::to_string(file->camera.width_px) +
+                           "x" + std::to_string(file->camera.height_px) + " camera, not the rig's");
+  return *file;
 }
 
-core::CheckArtifact ArtifactForRig(const CheckArguments& a, const hw::Rig& rig) {
-  if (!a.artifact.empty()) return core::CheckArtifactByName(a.artifact);
+core::CheckArtifact ArtifactForRig(const CheckArguments& a, std::optional<core::CheckArtifact> file, const hw::Rig& rig) {
+  if (file) return *file;
   if (auto builtin = BuiltinArtifactOfRig(rig)) return *builtin;
   throw core::InputError("--artifact is required: rig " + a.rig +
                          " does not scan a built-in artifact (sim:sphere-bar, sim:flat-plate)");
@@ -57,9 +64,12 @@ int RunCheck(const CheckArguments& a) {
     throw core::InputError("--out " + a.out + ": the file exists (give --force to replace it)");
   if (!a.out.empty() && !std::filesystem::is_directory(std::filesystem::absolute(a.out).parent_path()))
     throw core::InputError("--out " + a.out + ": its folder does not exist");
+  std::optional<core::CheckArtifact> artifact_file;
+  if (!a.artifact.empty()) artifact_file = core::CheckArtifactByName(a.artifact);
+  std::optional<core::Calibration> calibration_file = ReadCalibrationFile(a);
   hw::Rig rig = hw::OpenRig(a.rig, {"", a.seed});
-  const core::CheckArtifact artifact = ArtifactForRig(a, rig);
-  const core::Calibration calibration = CalibrationForRig(a, rig);
+  const core::CheckArtifact artifact = ArtifactForRig(a, std::move(artifact_file), rig);
+  const core::Calibration calibration = CalibrationForRig(a, std::move(calibration_file), rig);
   ArtifactCheckOptions options;
   options.positions = a.positions;
   options.frame.step_stride = a.stride;

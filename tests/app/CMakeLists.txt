@@ -71,3 +71,6 @@ add_dependencies(test_bad_input colorscan-cli)
 colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 # The calibration check on the simulated sphere bar and flat plate (VDI/VDE 2634 part 2).
 colorscan_test(test_artifact_check SOURCES test_artifact_check.cc LIBS colorscan_app LABELS app)
+colorscan_test(test_check_cli SOURCES test_check_cli.cc LIBS nlohmann_json::nlohmann_json LABELS cli)
+target_compile_definitions(test_check_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_check_cli colorscan-cli)
