@@ -73,3 +73,8 @@ colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS
 colorscan_test(test_resume_settings SOURCES test_resume_settings.cc LIBS colorscan_app LABELS cli)
 target_compile_definitions(test_resume_settings PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_resume_settings colorscan-cli)
+# The calibration check on the simulated sphere bar and flat plate (VDI/VDE 2634 part 2).
+colorscan_test(test_artifact_check SOURCES test_artifact_check.cc LIBS colorscan_app LABELS app)
+colorscan_test(test_check_cli SOURCES test_check_cli.cc LIBS nlohmann_json::nlohmann_json LABELS cli)
+target_compile_definitions(test_check_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_check_cli colorscan-cli)
