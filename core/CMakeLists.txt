@@ -9,10 +9,21 @@ add_custom_command(
           -P ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
   DEPENDS ${COLORSCAN_RESOURCE_DIR}/targets/drone.json ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
   COMMENT "Embedding resources/targets/drone.json")
+set(COLORCHECKER_TARGET_INC ${CMAKE_CURRENT_BINARY_DIR}/generated/colorchecker24_target.inc)
+add_custom_command(
+  OUTPUT ${COLORCHECKER_TARGET_INC}
+  COMMAND ${CMAKE_COMMAND} -DIN=${COLORSCAN_RESOURCE_DIR}/targets/colorchecker24.json -DOUT=${COLORCHECKER_TARGET_INC}
+          -P ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
+  DEPENDS ${COLORSCAN_RESOURCE_DIR}/targets/colorchecker24.json ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
+  COMMENT "Embedding resources/targets/colorchecker24.json")
 
 colorscan_library(colorscan_core
   calibration/calibration.cc
   calibration/calibration_file.cc
+  calibration/color_chart.cc
+  calibration/color_chart_detection.cc
+  calibration/color_correction.cc
+  ${COLORCHECKER_TARGET_INC}
   calibration/camera_calibration.cc
   calibration/laser_plane_calibration.cc
   calibration/picture_files.cc

@@ -42,9 +42,13 @@ struct LaserCalibration {
 
 // Camera values to linear reflectance: (value - black_dn) / (white_dn - black_dn) per channel,
 // as measured on a white reference with the color picture's exposure.
+// Then, when a color chart was measured (app/calibration/color_calibration.h), the color
+// correction matrix: linear sRGB = ccm * white-balanced camera values; its rows sum to 1, so a
+// neutral the white balance made neutral stays neutral. Identity without a chart.
 struct ColorResponse {
   double black_dn = 0;
   Eigen::Vector3d white_dn = Eigen::Vector3d::Constant(255);
+  Eigen::Matrix3d ccm = Eigen::Matrix3d::Identity();
 };
 
 struct Calibration {

@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 
+#include "core/calibration/color_correction.h"
 #include "core/common/errors.h"
 #include "core/io/json_fields.h"
 #include "core/io/atomic_file.h"
@@ -111,6 +112,12 @@ Calibration ParseCalibration(const std::string& json_text, const std::string& so
     cal.color.white_dn = {w[0], w[1], w[2]};
     if ((cal.color.white_dn.array() <= cal.color.black_dn).any())
       f.Fail("color.white_dn", "three values above color.black_dn");
+    // Optional (files from before the color chart have none: the identity).
+    if (color.contains("ccm")) {
+      cal.color.ccm = f.Matrix<3, 3>(color["ccm"], "color.ccm");
+      if (const std::string problem = ValidateColorMatrix(cal.color.ccm); !problem.empty())
+        f.Fail("color.ccm", problem);
+    }
   }
   return cal;
 }
@@ -138,6 +145,7 @@ std::string CalibrationToJson(const Calibration& cal) {
                          {"first_step", r.first_step}};
   }
   Json color = {{"black_dn", cal.color.black_dn}, {"white_dn", VectorJson(cal.color.white_dn)}};
+  if (!cal.color.ccm.isIdentity(0)) color["ccm"] = ToJson(Eigen::MatrixXd(cal.color.ccm));
   Json root = {{"format", "colorscan-calibration"}, {"version", 1},
                {"camera", camera}, {"laser", laser}, {"color", color}};
   if (cal.laser.planes.empty() && !cal.laser.rotating) root.erase("laser");  // camera-only

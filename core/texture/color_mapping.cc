@@ -18,12 +18,17 @@ Rgb8 ColorPicture::At(double u, double v) const {
   v = std::clamp(v, 0.0, rgb_.height - 1.0);
   const int u0 = std::min(int(u), rgb_.width - 2), v0 = std::min(int(v), rgb_.height - 2);
   const double fu = u - u0, fv = v - v0;
-  Rgb8 out{};
+  Eigen::Vector3d balanced;
   for (int c = 0; c < 3; ++c) {
     const double value = (1 - fv) * ((1 - fu) * rgb_.at(u0, v0, c) + fu * rgb_.at(u0 + 1, v0, c)) +
                          fv * ((1 - fu) * rgb_.at(u0, v0 + 1, c) + fu * rgb_.at(u0 + 1, v0 + 1, c));
-    const double linear = (value - response_.black_dn) / (response_.white_dn[c] - response_.black_dn);
-    const auto index = std::lround(std::clamp(linear, 0.0, 1.0) * (to_srgb_.size() - 1));
+    balanced[c] = (value - response_.black_dn) / (response_.white_dn[c] - response_.black_dn);
+  }
+  // The color chart's correction (identity without one), in linear light.
+  const Eigen::Vector3d linear = response_.ccm * balanced;
+  Rgb8 out{};
+  for (int c = 0; c < 3; ++c) {
+    const auto index = std::lround(std::clamp(linear[c], 0.0, 1.0) * (to_srgb_.size() - 1));
     out[c] = to_srgb_[index];
   }
   return out;

@@ -1,7 +1,7 @@
 #pragma once
 // Color for every point: the color picture (laser off, filter open) sampled at the point's
 // (u, v), the paper's Table 1, turned from camera values into sRGB with the calibrated color
-// response (black level and white per channel).
+// response (black level and white per channel, then the color chart's matrix).
 
 #include <Eigen/Core>
 

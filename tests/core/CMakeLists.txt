@@ -4,6 +4,7 @@ colorscan_test(test_core
     test_calibration_math.cc
     test_camera_model.cc
     test_color_mapping.cc
+    test_color_correction.cc
     test_frame_geometry.cc
     test_frame_pipeline.cc
     test_laser_exposure.cc
