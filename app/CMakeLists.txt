@@ -31,3 +31,5 @@ target_sources(colorscan_app PRIVATE support/support_bundle.cc)
 set_source_files_properties(support/support_bundle.cc PROPERTIES COMPILE_DEFINITIONS COLORSCAN_VERSION="${PROJECT_VERSION}")
 # Laser exposure control in a scan (issue 4).
 target_sources(colorscan_app PRIVATE scan/laser_exposure_control.cc)
+# Camera calibration on a planar board on the simulated rig (issue 3).
+target_sources(colorscan_app PRIVATE calibration/sim_planar_views.cc)

@@ -86,3 +86,27 @@ find_package(ZLIB REQUIRED)
 colorscan_library(colorscan_log log/session_log.cc log/library_versions.cc io/tar_gz.cc)
 target_link_libraries(colorscan_log PRIVATE spdlog::spdlog ZLIB::ZLIB opencv_core Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_link_libraries(colorscan_core PUBLIC colorscan_log)
+# Planar calibration boards, their detection and Zhang's method (issue 3, docs/calibration.md);
+# the built-in boards compiled in from their documented JSON, like the drone.
+set(PLANAR_TARGET_INCS)
+foreach(board chessboard charuco circles)
+  set(inc ${CMAKE_CURRENT_BINARY_DIR}/generated/${board}_target.inc)
+  add_custom_command(
+    OUTPUT ${inc}
+    COMMAND ${CMAKE_COMMAND} -DIN=${COLORSCAN_RESOURCE_DIR}/targets/${board}.json -DOUT=${inc}
+            -P ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
+    DEPENDS ${COLORSCAN_RESOURCE_DIR}/targets/${board}.json ${COLORSCAN_SOURCE_ROOT}/cmake/embed_text.cmake
+    COMMENT "Embedding resources/targets/${board}.json")
+  list(APPEND PLANAR_TARGET_INCS ${inc})
+endforeach()
+target_sources(colorscan_core PRIVATE
+  calibration/camera_refinement.cc
+  calibration/charuco_board.cc
+  calibration/gray_picture.cc
+  calibration/opencv_yaml.cc
+  calibration/planar_detection.cc
+  calibration/planar_target.cc
+  calibration/zhang_calibration.cc
+  ${PLANAR_TARGET_INCS})
+# cv::aruco (libopencv-contrib-dev) for ChArUco boards, features2d for the circle grid's blobs.
+target_link_libraries(colorscan_core PRIVATE opencv_aruco opencv_features2d)

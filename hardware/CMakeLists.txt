@@ -54,3 +54,5 @@ colorscan_warnings(colorscan-fake-camera)
 install(TARGETS colorscan-fake-camera RUNTIME DESTINATION bin)
 # Every rig's device actions in the session log; the device libraries' versions (support bundle).
 target_sources(colorscan_hardware PRIVATE logging_devices.cc library_versions.cc)
+# Planar calibration boards in the simulated rig (issue 3).
+target_sources(colorscan_hardware PRIVATE sim/sim_planar_target.cc)

@@ -12,6 +12,10 @@ packages=(
   libvtk9-dev
   # maths and imaging for the core engine
   libeigen3-dev libopencv-dev
+  # cv::aruco for ChArUco boards (core/calibration/planar_detection.cc); also pulled in by libopencv-dev, named as we link it
+  libopencv-contrib-dev
+  # OpenCV's sample photographs of a chessboard (left01.jpg ..): the real-photograph calibration test
+  opencv-doc
   # camera (GigE Vision / USB3 Vision) and GPIO
   libaravis-dev aravis-tools-cli libusb-1.0-0-dev libgpiod-dev gpiod
   # small libraries: JSON files, command line, logging, k-d trees

@@ -19,7 +19,8 @@ std::string CameraCalibrationReport(const core::CameraCalibrationResult& r) {
   const auto& c = r.camera;
   const auto& s = r.intrinsics_std;
   out << "camera calibration: " << r.message << "\n";
-  out << "  linear method (Eq. (4), reference view, no distortion): RMS " << Format("%.3f px", r.linear_rms_px) << "\n";
+  const std::string start = r.initial_method.empty() ? "linear method (Eq. (4), reference view, no distortion)" : r.initial_method;
+  out << "  " << start << ": RMS " << Format("%.3f px", r.linear_rms_px) << "\n";
   out << "  fx " << Format("%.2f +- %.2f px", c.fx_px, s[0]) << "   fy " << Format("%.2f +- %.2f px", c.fy_px, s[1]) << "\n";
   out << "  cx " << Format("%.2f +- %.2f px", c.cx_px, s[2]) << "   cy " << Format("%.2f +- %.2f px", c.cy_px, s[3]) << "\n";
   const char* names[5] = {"k1", "k2", "p1", "p2", "k3"};

@@ -232,7 +232,6 @@ CameraCalibrationResult CalibrateCamera(const std::vector<CalibrationView>& view
   result.camera_from_world = PoseFromRodrigues(refined.rvecs[0], refined.tvecs[0]);
   result.coverage = ImageCoverage(views, options);
 
-  std::vector<double> view_rms;
   for (std::size_t v = 0; v < views.size(); ++v) {
     ViewReport report;
     report.name = views[v].name;
@@ -246,22 +245,27 @@ CameraCalibrationResult CalibrateCamera(const std::vector<CalibrationView>& view
       sq += report.residuals_px.back().squaredNorm();
     }
     report.rms_px = std::sqrt(sq / projected.size());
-    view_rms.push_back(report.rms_px);
     result.views.push_back(std::move(report));
   }
-  std::vector<double> sorted = view_rms;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double median = sorted[sorted.size() / 2];
+  result.message = FlagBadViews(views.size(), options, &result);
+  return result;
+}
+
+std::string FlagBadViews(std::size_t view_count, const CameraCalibrationOptions& options,
+                         CameraCalibrationResult* result) {
+  std::vector<double> sorted;
+  for (const auto& view : result->views) sorted.push_back(view.rms_px);
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+  const double median = sorted.empty() ? 0 : sorted[sorted.size() / 2];
   int flagged = 0;
-  for (auto& view : result.views) {
+  for (auto& view : result->views) {
     view.flagged = view.rms_px > options.flag_view_factor * median && view.rms_px > options.flag_view_min_px;
     flagged += view.flagged;
   }
   std::ostringstream message;
-  message << views.size() << " view(s), RMS " << result.rms_px << " px, coverage " << 100 * result.coverage << " %";
+  message << view_count << " view(s), RMS " << result->rms_px << " px, coverage " << 100 * result->coverage << " %";
   if (flagged) message << ", " << flagged << " view(s) flagged: retake them";
-  result.message = message.str();
-  return result;
+  return message.str();
 }
 
 Eigen::Isometry3d EstimateTargetPose(const CameraIntrinsics& camera, const CalibrationView& view) {

@@ -58,6 +58,7 @@ struct CameraCalibrationResult {
   double coverage = 0;                              // share of image cells holding a point, 0..1
   Eigen::Matrix<double, 3, 4> linear_m = Eigen::Matrix<double, 3, 4>::Zero();  // Eq. (4), view 0
   double linear_rms_px = 0;                         // the linear method's RMS on view 0 (no distortion)
+  std::string initial_method;                       // when not Eq. (4): the start's name (e.g. Zhang's closed form)
   std::string message;                              // a brief report
 };
 
@@ -77,6 +78,11 @@ double ImageCoverage(const std::vector<CalibrationView>& views, const CameraCali
 // The whole calibration. Throws InputError for bad options or views (too few points), and
 // RuntimeError when the refinement fails.
 CameraCalibrationResult CalibrateCamera(const std::vector<CalibrationView>& views, const CameraCalibrationOptions& options);
+
+// Flags the views of `result` whose RMS stands out (options.flag_view_factor times the
+// median and above options.flag_view_min_px) and returns the brief report (result.message).
+std::string FlagBadViews(std::size_t view_count, const CameraCalibrationOptions& options,
+                         CameraCalibrationResult* result);
 
 // The pose of a target in one view for a calibrated camera (OpenCV's iterative PnP, with the
 // circles' perspective bias removed as in the calibration): how the laser wizard learns where

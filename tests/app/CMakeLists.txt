@@ -69,3 +69,7 @@ target_compile_definitions(test_bad_input PRIVATE COLORSCAN_CLI="$<TARGET_FILE:c
 add_dependencies(test_bad_input colorscan-cli)
 # Laser exposure control in a scan (issue 4): three frames on the simulated rig.
 colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+# Planar boards and Zhang's method (issue 3): the simulated rig's truth, OpenCV's calibrateCamera
+# on OpenCV's sample photographs (opencv-doc), and the OpenCV YAML files.
+colorscan_test(test_planar_calibration SOURCES test_planar_calibration.cc
+  LIBS colorscan_app opencv_calib3d opencv_imgcodecs opencv_core LABELS app)

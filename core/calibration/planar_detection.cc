@@ -1,0 +1,146 @@
+#include "core/calibration/planar_detection.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <opencv2/aruco/charuco.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/calibration/charuco_board.h"
+#include "core/calibration/gray_picture.h"
+#include "core/common/errors.h"
+
+namespace colorscan::core {
+namespace {
+
+cv::Mat Gray8(const Image8& picture, PixelFormat format) {
+  cv::Mat gray8;
+  GrayPicture(picture, format).convertTo(gray8, CV_8U);
+  return gray8;
+}
+
+// cornerSubPix's window: about a third of the distance between neighbouring corners, so the
+// window never reaches the next corner.
+cv::Size SubPixWindow(const std::vector<cv::Point2f>& corners, int per_row) {
+  double nearest = 1e9;
+  for (std::size_t i = 0; i + 1 < corners.size(); ++i)
+    if ((i + 1) % std::size_t(per_row) != 0) nearest = std::min(nearest, double(cv::norm(corners[i + 1] - corners[i])));
+  const int half = std::clamp(int(nearest / 3), 2, 15);
+  return {half, half};
+}
+
+void Refuse(PlanarDetection* d, const std::string& view_name, const std::string& why) {
+  d->accepted = false;
+  d->reason = view_name + ": " + why;
+  d->ids.clear(), d->pixels.clear(), d->x_in_target_mm.clear();
+}
+
+void Chessboard(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f>* corners) {
+  const cv::Size pattern(t.columns - 1, t.rows - 1);
+  if (cv::findChessboardCorners(gray, pattern, *corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+    cv::cornerSubPix(gray, *corners, SubPixWindow(*corners, pattern.width), cv::Size(-1, -1),
+                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-4));
+    return;
+  }
+  corners->clear();
+  // The sector-based detector finds boards the classic one misses (blur, strong perspective);
+  // its corners are sub-pixel already.
+  if (!cv::findChessboardCornersSB(gray, pattern, *corners, cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY))
+    corners->clear();
+}
+
+void Circles(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f>* centres) {
+  cv::SimpleBlobDetector::Params params;
+  params.minArea = 12;
+  params.maxArea = float(gray.total()) / 20;
+  const auto blobs = cv::SimpleBlobDetector::create(params);
+  if (!cv::findCirclesGrid(gray, cv::Size(t.columns, t.rows), *centres, cv::CALIB_CB_ASYMMETRIC_GRID, blobs))
+    centres->clear();
+}
+
+void Charuco(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f>* corners, std::vector<int>* ids) {
+  const auto board = MakeCharucoBoard(t);
+  std::vector<std::vector<cv::Point2f>> marker_corners;
+  std::vector<int> marker_ids;
+  cv::aruco::detectMarkers(gray, board->dictionary, marker_corners, marker_ids);
+  if (marker_ids.empty()) return;
+  cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, gray, board, *corners, *ids);
+}
+
+// The smaller over the larger standard deviation of the points on the board: near 0 when the
+// points lie on one line (no homography follows from them).
+double Spread(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += p.head<2>();
+  mean /= double(points.size());
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const auto& p : points) scatter += (p.head<2>() - mean) * (p.head<2>() - mean).transpose();
+  const Eigen::Vector2d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvalues();
+  return eigen[1] > 0 ? std::sqrt(std::max(0.0, eigen[0]) / eigen[1]) : 0;
+}
+
+}  // namespace
+
+std::string PlanarDetectionOptions::Validate() const {
+  if (min_charuco_corners < 6) return "min_charuco_corners: at least 6";
+  if (!(min_spread > 0 && min_spread < 1)) return "min_spread: between 0 and 1";
+  return {};
+}
+
+PlanarDetection DetectPlanarTarget(const Image8& picture, PixelFormat format, const PlanarTarget& target,
+                                   const std::string& view_name, const PlanarDetectionOptions& options) {
+  if (const std::string problem = options.Validate(); !problem.empty())
+    throw InputError("planar detection options: " + problem);
+  if (picture.width <= 0 || picture.height <= 0) throw InputError(view_name + ": empty picture");
+  const cv::Mat gray = Gray8(picture, format);
+  const std::vector<Eigen::Vector3d> points = target.Points();
+  std::vector<cv::Point2f> found;
+  std::vector<int> ids;
+  PlanarDetection d;
+  if (target.type == PlanarTargetType::kCharuco) {
+    Charuco(gray, target, &found, &ids);
+    if (int(found.size()) < options.min_charuco_corners) {
+      Refuse(&d, view_name, "found " + std::to_string(found.size()) + " ChArUco corner(s), at least " +
+                                std::to_string(options.min_charuco_corners) + " are needed: bring more of the board into the picture");
+      return d;
+    }
+  } else {
+    if (target.type == PlanarTargetType::kChessboard) Chessboard(gray, target, &found);
+    else Circles(gray, target, &found);
+    const char* what = target.type == PlanarTargetType::kChessboard ? "chessboard corners" : "circles";
+    if (found.size() != points.size()) {
+      Refuse(&d, view_name, std::string("the ") + std::to_string(points.size()) + " " + what + " of " + target.name +
+                                " were not all found: the whole board must be in the picture, sharp and evenly lit");
+      return d;
+    }
+    for (std::size_t i = 0; i < found.size(); ++i) ids.push_back(int(i));
+  }
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    if (ids[i] < 0 || std::size_t(ids[i]) >= points.size()) {
+      Refuse(&d, view_name, "a corner id outside the board " + target.name + ": is it the right target?");
+      return d;
+    }
+    d.ids.push_back(ids[i]);
+    d.pixels.emplace_back(found[i].x, found[i].y);
+    d.x_in_target_mm.push_back(points[std::size_t(ids[i])]);
+  }
+  if (Spread(d.x_in_target_mm) < options.min_spread) {
+    Refuse(&d, view_name, "the points found lie nearly on one line; bring more rows of the board into the picture");
+    return d;
+  }
+  d.accepted = true;
+  return d;
+}
+
+CalibrationView ToCalibrationView(const std::string& name, const PlanarDetection& detection) {
+  CalibrationView view;
+  view.name = name;
+  view.x_in_target_mm = detection.x_in_target_mm;
+  view.pixels = detection.pixels;
+  return view;
+}
+
+}  // namespace colorscan::core
