@@ -33,3 +33,5 @@ set_source_files_properties(support/support_bundle.cc PROPERTIES COMPILE_DEFINIT
 target_sources(colorscan_app PRIVATE scan/laser_exposure_control.cc)
 # The calibration check on a sphere bar or a flat plate (VDI/VDE 2634 part 2, issue 3 item 9).
 target_sources(colorscan_app PRIVATE calibration/artifact_check.cc)
+# Camera calibration on a planar board on the simulated rig (issue 3).
+target_sources(colorscan_app PRIVATE calibration/sim_planar_views.cc)

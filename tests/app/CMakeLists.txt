@@ -78,3 +78,7 @@ colorscan_test(test_artifact_check SOURCES test_artifact_check.cc LIBS colorscan
 colorscan_test(test_check_cli SOURCES test_check_cli.cc LIBS nlohmann_json::nlohmann_json LABELS cli)
 target_compile_definitions(test_check_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_check_cli colorscan-cli)
+# Planar boards and Zhang's method (issue 3): the simulated rig's truth, OpenCV's calibrateCamera
+# on OpenCV's sample photographs (opencv-doc), and the OpenCV YAML files.
+colorscan_test(test_planar_calibration SOURCES test_planar_calibration.cc
+  LIBS colorscan_app opencv_calib3d opencv_imgcodecs opencv_core LABELS app)
