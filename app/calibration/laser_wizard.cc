@@ -41,6 +41,11 @@ TargetPose LaserWizard::MeasurePlacement() {
       core::DetectTwoPlaneTarget(picture.image, picture.format, options_.target, options_.detection);
   const std::string name = "placement " + std::to_string(placements_.size() + 1);
   if (!detection.accepted) throw core::RuntimeError("laser wizard: " + name + ": " + detection.reason);
+  // The sweep's laser points need the shift, so it is measured before the first sweep.
+  if (placements_.empty() && options_.measure_filter_shift) {
+    filter_shift_ = MeasureFilterShift(rig_, options_.target, picture, detection, options_.filter_shift);
+    calibration_.filter_shift_px = filter_shift_.shift_px;
+  }
   const Eigen::Isometry3d camera_from_target =
       core::EstimateTargetPose(calibration_.camera, ToCalibrationView(name, detection, options_.target));
   TargetPose pose;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/calibration/calibration_capture.h"
+#include "app/calibration/filter_shift.h"
 #include "core/calibration/calibration.h"
 #include "core/calibration/laser_plane_calibration.h"
 #include "core/calibration/pit_detection.h"
@@ -31,6 +32,10 @@ struct LaserWizardOptions {
   core::TwoPlaneTarget target;
   core::PitDetectionOptions detection;
   LaserSweepOptions sweep;
+  // At the first placement, measure the closed filter's image shift (filter_shift.h) before
+  // the sweep; off keeps the calibration's shift as given (zero for a camera-only file).
+  bool measure_filter_shift = true;
+  FilterShiftOptions filter_shift;
 };
 
 class LaserWizard {
@@ -52,10 +57,12 @@ class LaserWizard {
   const std::vector<core::TargetLaserPoints>& sweep() const { return sweep_; }
   const std::vector<TargetPose>& placements() const { return placements_; }  // as measured
   const core::LaserPlaneCalibrationResult& result() const { return result_; }
+  // The filter shift measured at the first placement (pits 0 when not measured).
+  const FilterShiftMeasurement& filter_shift() const { return filter_shift_; }
 
  private:
   void Expect(LaserWizardState state, const char* action) const;
-  TargetPose MeasurePlacement();  // a target picture, its pits, the target's pose
+  TargetPose MeasurePlacement();  // a target picture, its pits, the target's pose (and the filter shift, first)
 
   hw::Rig& rig_;
   core::Calibration calibration_;
@@ -64,6 +71,7 @@ class LaserWizard {
   std::vector<core::TargetLaserPoints> sweep_;
   std::vector<TargetPose> placements_;
   core::LaserPlaneCalibrationResult result_;
+  FilterShiftMeasurement filter_shift_;
 };
 
 }  // namespace colorscan::app

@@ -1,9 +1,24 @@
 #include "core/calibration/calibration.h"
 
+#include <cmath>
+
 namespace colorscan::core {
 
+std::array<double, 4> MicrostepPeriods(int m) { return {4.0 * m, 2.0 * m, double(m), m / 2.0}; }
+
+double RotatingPlaneModel::AngleDegAtStep(int step) const {
+  double angle_deg = step * step_deg;
+  if (microsteps_per_full_step <= 0) return angle_deg;
+  const std::array<double, 4> periods = MicrostepPeriods(microsteps_per_full_step);
+  for (int h = 0; h < 4; ++h) {
+    const double phase = 2 * M_PI * step / periods[h];
+    angle_deg += microstep_terms_deg[2 * h] * std::cos(phase) + microstep_terms_deg[2 * h + 1] * std::sin(phase);
+  }
+  return angle_deg;
+}
+
 Eigen::Vector4d RotatingPlaneModel::PlaneAtStep(int step) const {
-  const double angle_rad = step * step_deg * M_PI / 180.0;
+  const double angle_rad = AngleDegAtStep(step) * M_PI / 180.0;
   const Eigen::Matrix3d rotation = Eigen::AngleAxisd(angle_rad, axis_dir.normalized()).toRotationMatrix();
   const Eigen::Vector3d normal = rotation * plane_at_zero.head<3>();
   // The axis lies in every plane of the sweep, so the rotated plane still holds axis_point_mm.

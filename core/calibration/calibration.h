@@ -3,6 +3,7 @@
 // planes of the sweep (Eq. (2)), and the color response used to turn camera values into sRGB.
 // File format: docs CLI.md, "Calibration"; read and written by calibration_file.h.
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -22,9 +23,20 @@ struct RotatingPlaneModel {
   Eigen::Vector4d plane_at_zero = Eigen::Vector4d(1, 0, 0, 0);  // (a, b, c, d), unit normal
   double step_deg = 0;
   int first_step = 0;  // first step of the sweep the model was fitted on
+  // The stepper's repeating microstep angle error (0 microsteps: none). A driver's error
+  // repeats with the electrical cycle (4 full steps) and with each full step; the model holds
+  // the 1st and 2nd harmonic of both: angle(k) = k * step_deg + sum_h c_h cos(2 pi k / P_h) +
+  // s_h sin(2 pi k / P_h), periods P = 4m, 2m, m, m/2 microsteps (m per full step), terms
+  // (c_h, s_h) in degrees, in that order.
+  int microsteps_per_full_step = 0;
+  std::array<double, 8> microstep_terms_deg{};
 
+  // The angle of the plane at `step` from plane_at_zero, in degrees.
+  double AngleDegAtStep(int step) const;
   Eigen::Vector4d PlaneAtStep(int step) const;
 };
+// The periods (microsteps) of the four microstep harmonics for m microsteps per full step.
+std::array<double, 4> MicrostepPeriods(int microsteps_per_full_step);
 
 struct LaserCalibration {
   // One plane (a, b, c, d) per step, a*x + b*y + c*z + d = 0 in the world frame, unit normal,
@@ -53,6 +65,10 @@ struct Calibration {
   double camera_rms_px = 0;  // reprojection error, lower is better
   LaserCalibration laser;
   ColorResponse color;
+  // How far the closed laser filter's glass shifts the laser pictures against the filter-open
+  // pictures (color and target), in pixels: a laser picture's pixel p saw what the open camera
+  // sees at p - filter_shift_px. Triangulation and coloring undo it.
+  Eigen::Vector2d filter_shift_px = Eigen::Vector2d::Zero();
 
   // M = K [R | t] of the paper's Eq. (1): lambda (u, v, 1)^T = M (x_w, y_w, z_w, 1)^T, for
   // undistorted pixels.

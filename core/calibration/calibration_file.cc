@@ -51,6 +51,26 @@ Eigen::Vector4d ParsePlane(const Fields& f, const Json& value, const std::string
   return plane;
 }
 
+// Version 2: laser.rotating.microstep_correction and filter_shift_px (both optional).
+void ParseMicrostepCorrection(const Fields& f, const Json& c, RotatingPlaneModel* m) {
+  const std::string path = "laser.rotating.microstep_correction";
+  m->microsteps_per_full_step = f.Integer(f.Get(c, "microsteps_per_full_step", path), path + ".microsteps_per_full_step", 2, 256);
+  const auto terms = f.Numbers(f.Get(c, "terms_deg", path), path + ".terms_deg", 8);
+  for (std::size_t i = 0; i < 8; ++i) {
+    // A microstep error is a few percent of a full step; a degree would be a broken fit.
+    if (std::abs(terms[i]) > 1.0) f.Fail(path + ".terms_deg[" + std::to_string(i) + "]", "from -1 to 1 (degrees)");
+    m->microstep_terms_deg[i] = terms[i];
+  }
+}
+
+Eigen::Vector2d ParseFilterShift(const Fields& f, const Json& value) {
+  const auto shift = f.Numbers(value, "filter_shift_px", 2);
+  for (int i = 0; i < 2; ++i)
+    if (std::abs(shift[i]) > 50)
+      f.Fail("filter_shift_px[" + std::to_string(i) + "]", "from -50 to 50 (pixels; a filter glass shifts the image by a few)");
+  return {shift[0], shift[1]};
+}
+
 LaserCalibration ParseLaser(const Fields& f, const Json& laser) {
   LaserCalibration l;
   const Json& model = f.Get(laser, "model", "laser");
@@ -74,6 +94,7 @@ LaserCalibration ParseLaser(const Fields& f, const Json& laser) {
     m.plane_at_zero = ParsePlane(f, f.Get(r, "plane_at_zero", "laser.rotating"), "laser.rotating.plane_at_zero");
     m.step_deg = f.Number(f.Get(r, "step_deg", "laser.rotating"), "laser.rotating.step_deg");
     m.first_step = static_cast<int>(f.Number(f.Get(r, "first_step", "laser.rotating"), "laser.rotating.first_step"));
+    if (r.contains("microstep_correction")) ParseMicrostepCorrection(f, r["microstep_correction"], &m);
     l.rotating = m;
   }
   if (model == "rotating" && !l.rotating) f.Fail("laser.rotating", "present when laser.model is \"rotating\"");
@@ -92,9 +113,9 @@ Calibration ParseCalibration(const std::string& json_text, const std::string& so
   const Json& format = f.Get(root, "format", "");
   if (format != "colorscan-calibration") f.Fail("format", "\"colorscan-calibration\"");
   const double version = f.Number(f.Get(root, "version", ""), "version");
-  if (version > 1)
-    f.Fail("version", "1 (the file is version " + Json(version).dump() + ", written by a newer colorscan; this one reads version 1)");
-  if (version != 1) f.Fail("version", "1 (this colorscan reads calibration version 1)");
+  if (version > 2)
+    f.Fail("version", "1 or 2 (the file is version " + Json(version).dump() + ", written by a newer colorscan; this one reads versions 1 and 2)");
+  if (version != 1 && version != 2) f.Fail("version", "1 or 2 (this colorscan reads calibration versions 1 and 2)");
 
   Calibration cal;
   const Json& camera = f.Get(root, "camera", "");
@@ -104,6 +125,9 @@ Calibration ParseCalibration(const std::string& json_text, const std::string& so
   cal.camera_rms_px = f.Number(f.Get(camera, "rms_px", "camera"), "camera.rms_px");
   // A camera-only calibration (before `calibrate laser`) has no laser section.
   if (root.contains("laser")) cal.laser = ParseLaser(f, root["laser"]);
+  if (root.contains("filter_shift_px")) cal.filter_shift_px = ParseFilterShift(f, root["filter_shift_px"]);
+  if (version < 2 && (root.contains("filter_shift_px") || (cal.laser.rotating && cal.laser.rotating->microsteps_per_full_step)))
+    f.Fail("version", "2 for a file with filter_shift_px or laser.rotating.microstep_correction");
   if (root.contains("color")) {
     const Json& color = root["color"];
     cal.color.black_dn = f.Number(f.Get(color, "black_dn", "color"), "color.black_dn");
@@ -136,11 +160,19 @@ std::string CalibrationToJson(const Calibration& cal) {
     laser["rotating"] = {{"axis_point_mm", VectorJson(r.axis_point_mm)}, {"axis_dir", VectorJson(r.axis_dir)},
                          {"plane_at_zero", PlaneJson(r.plane_at_zero)}, {"step_deg", r.step_deg},
                          {"first_step", r.first_step}};
+    if (r.microsteps_per_full_step > 0)
+      laser["rotating"]["microstep_correction"] = {{"microsteps_per_full_step", r.microsteps_per_full_step},
+                                                   {"terms_deg", r.microstep_terms_deg}};
   }
   Json color = {{"black_dn", cal.color.black_dn}, {"white_dn", VectorJson(cal.color.white_dn)}};
   Json root = {{"format", "colorscan-calibration"}, {"version", 1},
                {"camera", camera}, {"laser", laser}, {"color", color}};
   if (cal.laser.planes.empty() && !cal.laser.rotating) root.erase("laser");  // camera-only
+  // Version 2 only when a field of it is there, so that older colorscans still read the rest
+  // (a version-1 reader would silently ignore the shift or the correction: it must refuse).
+  const bool corrected = cal.laser.rotating && cal.laser.rotating->microsteps_per_full_step > 0;
+  if (!cal.filter_shift_px.isZero() || corrected) root["version"] = 2;
+  if (!cal.filter_shift_px.isZero()) root["filter_shift_px"] = {cal.filter_shift_px.x(), cal.filter_shift_px.y()};
   return root.dump(2) + "\n";
 }
 

@@ -142,6 +142,8 @@ RotatingPlaneModel FitSweep(const std::vector<TargetLaserPoints>& steps, const s
     const Eigen::Vector4d plane = model.PlaneAtStep(s.step);
     s.points_mm = Within(s.points_mm, plane, o.max_point_residual_mm);
   }
+  // The second pass also fits the stepper's microstep error terms (calibration.h), from zero.
+  model.microsteps_per_full_step = o.microsteps_per_full_step;
   return FitRotatingPlane(points, model, rms_mm);
 }
 
@@ -166,6 +168,8 @@ std::string LaserPlaneCalibrationOptions::Validate() const {
   if (!(min_cross_spread_mm > 0)) return "min_cross_spread_mm: above 0";
   if (!(max_point_residual_mm > 0)) return "max_point_residual_mm: above 0";
   if (holdout_every < 2) return "holdout_every: at least 2";
+  if (microsteps_per_full_step != 0 && (microsteps_per_full_step < 2 || microsteps_per_full_step > 256))
+    return "microsteps_per_full_step: 0 (no microstep correction) or from 2 to 256";
   return {};
 }
 
@@ -187,7 +191,9 @@ TargetLaserPoints LaserPointsOnTarget(const Calibration& camera, const Eigen::Is
   const Eigen::Vector3d c = target_from_camera.translation();
   const double m = o.edge_margin_mm;
   for (const auto& s : samples) {
-    const Eigen::Vector3d dir = target_from_camera.linear() * PixelRay(camera.camera, {s.u_px, double(s.row)});
+    // Laser pictures are taken through the closed filter: undo its glass's image shift.
+    const Eigen::Vector2d pixel = Eigen::Vector2d(s.u_px, double(s.row)) - camera.filter_shift_px;
+    const Eigen::Vector3d dir = target_from_camera.linear() * PixelRay(camera.camera, pixel);
     // The ray meets plane A (y = 0) and plane B (x = 0); the camera sees the first hit inside a plate.
     double best_t = 1e300;
     int best_plane = -1;

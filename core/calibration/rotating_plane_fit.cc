@@ -9,8 +9,10 @@
 namespace colorscan::core {
 namespace {
 
-constexpr int kParams = 8;  // axis point (3), axis direction (3), angle at zero (1), angle per step (1)
-using Params = Eigen::Matrix<double, kParams, 1>;
+// Axis point (3), axis direction (3), angle at zero (1), angle per step (1), then the eight
+// microstep terms (radians) when the guess has a microstep correction.
+constexpr int kGeometryParams = 8, kMicrostepParams = 8;
+using Params = Eigen::VectorXd;
 
 // Parameters relative to the guess: the angle at zero turns the guess's normal about the axis.
 RotatingPlaneModel ModelOf(const Params& x, const RotatingPlaneModel& guess) {
@@ -23,6 +25,9 @@ RotatingPlaneModel ModelOf(const Params& x, const RotatingPlaneModel& guess) {
   m.plane_at_zero << n0, -n0.dot(m.axis_point_mm);
   m.step_deg = x[7] * 180 / M_PI;
   m.first_step = guess.first_step;
+  m.microsteps_per_full_step = guess.microsteps_per_full_step;
+  for (int i = 0; i < kMicrostepParams && x.size() > kGeometryParams; ++i)
+    m.microstep_terms_deg[i] = x[kGeometryParams + i] * 180 / M_PI;
   return m;
 }
 
@@ -83,14 +88,17 @@ RotatingPlaneModel FitRotatingPlane(const std::vector<StepPoints>& steps, const 
                                     double* rms_mm) {
   std::size_t count = 0;
   for (const auto& s : steps) count += s.points_mm.size();
-  Params x;
-  x << guess.axis_point_mm, guess.axis_dir, 0, guess.step_deg * M_PI / 180;
+  const int params = kGeometryParams + (guess.microsteps_per_full_step > 0 ? kMicrostepParams : 0);
+  Params x = Params::Zero(params);
+  x.head<8>() << guess.axis_point_mm, guess.axis_dir, 0, guess.step_deg * M_PI / 180;
+  for (int i = kGeometryParams; i < params; ++i) x[i] = guess.microstep_terms_deg[i - kGeometryParams] * M_PI / 180;
   Eigen::VectorXd r = Residuals(steps, ModelOf(x, guess), count);
   double cost = r.squaredNorm(), lambda = 1e-3;
-  const double h[kParams] = {1e-4, 1e-4, 1e-4, 1e-7, 1e-7, 1e-7, 1e-8, 1e-10};
+  std::vector<double> h = {1e-4, 1e-4, 1e-4, 1e-7, 1e-7, 1e-7, 1e-8, 1e-10};
+  h.resize(params, 1e-8);  // the microstep terms (radians)
   for (int iteration = 0; iteration < 50 && count > 0; ++iteration) {
-    Eigen::MatrixXd jacobian(count, kParams);
-    for (int p = 0; p < kParams; ++p) {
+    Eigen::MatrixXd jacobian(count, params);
+    for (int p = 0; p < params; ++p) {
       Params plus = x, minus = x;
       plus[p] += h[p], minus[p] -= h[p];
       jacobian.col(p) = (Residuals(steps, ModelOf(plus, guess), count) - Residuals(steps, ModelOf(minus, guess), count)) /
@@ -103,7 +111,7 @@ RotatingPlaneModel FitRotatingPlane(const std::vector<StepPoints>& steps, const 
       // Damping on the diagonal, plus a little everywhere: the axis point may slide along the
       // axis and the axis direction may scale without changing the planes (gauge freedoms).
       Eigen::MatrixXd damped = jtj;
-      for (int p = 0; p < kParams; ++p) damped(p, p) += lambda * jtj(p, p) + 1e-12 * jtj.trace();
+      for (int p = 0; p < params; ++p) damped(p, p) += lambda * jtj(p, p) + 1e-12 * jtj.trace();
       const Params delta = -damped.ldlt().solve(jtr);
       Params trial = x + delta;
       trial.segment<3>(3).normalize();

@@ -67,6 +67,9 @@ std::size_t FramePipeline::AddSamples(int step, const std::vector<LineSample>& s
     cell.u_px = s.u_px;
     double u = 0, v = 0;
     SamplePixel(s, options_.line.orientation, &u, &v);
+    // The color picture is taken with the filter open: the laser picture's pixel minus the shift.
+    u -= calibration_.filter_shift_px.x();
+    v -= calibration_.filter_shift_px.y();
     cell.color = color_ ? color_->At(u, v) : Rgb8{255, 255, 255};
     cell.valid = true;
   }

@@ -26,7 +26,8 @@ LineTriangulator::LineTriangulator(const Calibration& calibration, LineTriangula
     for (int i = 0; i < nodes_per_line_; ++i) {
       const double position = double(i * spacing_px_);
       const Eigen::Vector2d pixel = horizontal_ ? Eigen::Vector2d(line, position) : Eigen::Vector2d(position, line);
-      const Eigen::Vector3d ray = PixelRay(camera, pixel);
+      // The laser picture's pixel saw the ray of pixel - filter_shift_px (calibration.h).
+      const Eigen::Vector3d ray = PixelRay(camera, pixel - calibration.filter_shift_px);
       float* node = &nodes_[(std::size_t(line) * nodes_per_line_ + i) * 2];
       node[0] = float(ray.x());
       node[1] = float(ray.y());

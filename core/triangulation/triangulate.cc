@@ -45,6 +45,7 @@ std::vector<TriangulatedSample> TriangulateLine(const Calibration& calibration, 
   for (std::size_t i = 0; i < samples.size(); ++i) {
     Eigen::Vector2d pixel;
     SamplePixel(samples[i], orientation, &pixel.x(), &pixel.y());
+    pixel -= calibration.filter_shift_px;  // a laser picture's pixel, through the closed filter
     const auto x = SolveEq3(m, UndistortPixel(calibration.camera, pixel), *plane, center, axis);
     if (x) points.push_back({x->cast<float>(), static_cast<int>(i)});
   }

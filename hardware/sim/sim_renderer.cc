@@ -75,15 +75,19 @@ void SimRenderer::PrepareView(const RayScene& scene) {
       p.albedo = hit.albedo.cast<float>();
       // How the surface point moves per pixel along the row, on the tangent plane:
       // X(u) = C + t(u) r(u), t(u) = N.(X - C) / N.r(u).
-      const Eigen::Vector3d ray_left = world_from_camera_rotation * core::PixelRay(k, {u - 0.5, double(v)});
-      const Eigen::Vector3d ray_right = world_from_camera_rotation * core::PixelRay(k, {u + 0.5, double(v)});
       const double n_dot_r = hit.normal.dot(ray);
-      if (std::abs(n_dot_r) > 1e-9) {
-        const Eigen::Vector3d dr = ray_right - ray_left;
+      const auto along = [&](double du, double dv) {  // the point's change per pixel toward (du, dv)
+        const Eigen::Vector3d dr = world_from_camera_rotation * (core::PixelRay(k, {u + du / 2, v + dv / 2}) -
+                                                                 core::PixelRay(k, {u - du / 2, v - dv / 2}));
         const double dt = -hit.t * hit.normal.dot(dr) / n_dot_r;
         Eigen::Vector3d dx = dt * ray + hit.t * dr;
         if (dx.norm() > 10.0) dx *= 10.0 / dx.norm();  // grazing: the line smears out anyway
-        p.d_point_du = dx.cast<float>();
+        return Eigen::Vector3f(dx.cast<float>());
+      };
+      if (std::abs(n_dot_r) > 1e-9) {
+        p.d_point_du = along(1, 0);
+        // Only the filter glass's sub-pixel shift needs the change down the column.
+        if (!truth_.filter_shift_px.isZero()) p.d_point_dv = along(0, 1);
       }
       // Laser light: the surface must face the emitter and see it unobstructed.
       const Eigen::Vector3d to_emitter = emitter - hit.point_mm;
@@ -109,6 +113,9 @@ void SimRenderer::BucketPixelsBySteps() {
   const double step_rad = model.step_deg * M_PI / 180;
   const double reach_mm = 5 * rig_.laser.line_sigma_mm;
   const int first = rig_.stepper.first_step, count = rig_.stepper.step_count;
+  // The true planes may lie off the ideal angle by the microstep error: widen the buckets.
+  double error_steps = 0;
+  for (double term_deg : model.microstep_terms_deg) error_steps += std::abs(term_deg) / model.step_deg;
   pixels_of_step_.assign(count, {});
   for (std::size_t i = 0; i < view_.size(); ++i) {
     const PixelView& p = view_[i];
@@ -120,7 +127,7 @@ void SimRenderer::BucketPixelsBySteps() {
     const double r = (w - w.dot(model.axis_dir) * model.axis_dir).norm();
     if (r < 1.0) continue;
     const double center_step = beta / step_rad;
-    const double half_range = (reach_mm + p.d_point_du.norm()) / (r * step_rad) + 1;
+    const double half_range = (reach_mm + p.d_point_du.norm()) / (r * step_rad) + 1 + error_steps;
     const int lo = std::max(first, int(std::floor(center_step - half_range)));
     const int hi = std::min(first + count - 1, int(std::ceil(center_step + half_range)));
     for (int step = lo; step <= hi; ++step) pixels_of_step_[step - first].push_back(std::int32_t(i));
@@ -135,37 +142,58 @@ std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
   const Eigen::Vector3f white(float(cam.color_white_dn[0] - cam.black_level_dn),
                               float(cam.color_white_dn[1] - cam.black_level_dn),
                               float(cam.color_white_dn[2] - cam.black_level_dn));
-  const Eigen::Vector3f background = Eigen::Vector3f::Constant(float(rig_.ambient_background));
+  // The closed filter's glass shifts the image (sim_rig_config.h): pixel (u, v) then sees what
+  // the open camera sees at (u, v) - shift; split into whole pixels and a remainder.
+  const Eigen::Vector2d shift = lighting.filter_closed ? truth_.filter_shift_px : Eigen::Vector2d::Zero();
+  const int whole_u = int(std::lround(shift.x())), whole_v = int(std::lround(shift.y()));
+  const Eigen::Vector2d part = shift - Eigen::Vector2d(whole_u, whole_v);
   // Uniform diffuse light: the radiance is the albedo times a constant, whatever the normal.
 #pragma omp parallel for schedule(static)
   for (int v = 0; v < height_; ++v)
     for (int u = 0; u < width_; ++u) {
       const std::size_t i = std::size_t(v) * width_ + u;
-      const Eigen::Vector3f rgb = (view_[i].hit ? view_[i].albedo : background).cwiseProduct(white);
+      const Eigen::Vector3f rgb = AmbientAlbedo(u - shift.x(), v - shift.y()).cwiseProduct(white);
       signal[i] = float(ambient_t * lighting.exposure_scale) * SiteValue(rgb, Channel(u, v));
     }
   const int index = lighting.laser_step - rig_.stepper.first_step;
   if (!lighting.laser_on || index < 0 || index >= int(pixels_of_step_.size())) return signal;
 
-  const Eigen::Vector4d plane = truth_.laser.rotating->PlaneAtStep(lighting.laser_step);
+  // The true plane of the step, microstep error included.
+  const Eigen::Vector4d plane = *truth_.laser.PlaneAtStep(lighting.laser_step);
   const Eigen::Vector3d normal = plane.head<3>();
   const Eigen::Vector3f response(float(rig_.laser.sensor_response_rgb[0]), float(rig_.laser.sensor_response_rgb[1]),
                                  float(rig_.laser.sensor_response_rgb[2]));
   const double peak = rig_.laser.peak_dn * laser_t * lighting.exposure_scale;
   for (std::int32_t i : pixels_of_step_[index]) {
     const PixelView& p = view_[i];
-    const double s = normal.dot(p.point_mm) + plane[3];
-    const double ds_du = normal.dot(p.d_point_du.cast<double>());
+    // Source pixel i lights pixel i + whole shift, whose centre sees the point `part` before i's.
+    const int u = i % width_ + whole_u, v = i / width_ + whole_v;
+    if (u < 0 || v < 0 || u >= width_ || v >= height_) continue;
+    const double ds_du = normal.dot(p.d_point_du.cast<double>()), ds_dv = normal.dot(p.d_point_dv.cast<double>());
+    const double s = normal.dot(p.point_mm) + plane[3] - part.x() * ds_du - part.y() * ds_dv;
     const double profile = PixelIntegratedProfile(s, ds_du, rig_.laser.line_sigma_mm);
     // A red laser: the surface returns its red reflectance; the sensor sites see it through
     // their color filters' response at the laser's wavelength.
-    const int u = i % width_, v = i / width_;
     const int channel = Channel(u, v);
     const float site_response = channel >= 0 ? response[channel] : response[0];
     const float speckle = speckle_.empty() ? 1.f : speckle_[i];
-    signal[i] += float(peak * profile * p.laser_gain * p.albedo[0] * site_response) * speckle;
+    signal[std::size_t(v) * width_ + u] += float(peak * profile * p.laser_gain * p.albedo[0] * site_response) * speckle;
   }
   return signal;
+}
+
+Eigen::Vector3f SimRenderer::AmbientAlbedo(double u, double v) const {
+  const Eigen::Vector3f background = Eigen::Vector3f::Constant(float(rig_.ambient_background));
+  const auto at = [&](int uu, int vv) -> Eigen::Vector3f {
+    uu = std::clamp(uu, 0, width_ - 1), vv = std::clamp(vv, 0, height_ - 1);
+    const PixelView& p = view_[std::size_t(vv) * width_ + uu];
+    return p.hit ? p.albedo : background;
+  };
+  const int u0 = int(std::floor(u)), v0 = int(std::floor(v));
+  if (u0 == u && v0 == v) return at(u0, v0);
+  // Between pixel centres (a shifted picture): bilinear.
+  const float fu = float(u - u0), fv = float(v - v0);
+  return (1 - fv) * ((1 - fu) * at(u0, v0) + fu * at(u0 + 1, v0)) + fv * ((1 - fu) * at(u0, v0 + 1) + fu * at(u0 + 1, v0 + 1));
 }
 
 SensorNoise::SensorNoise(int table_bits, std::uint64_t seed) {

@@ -61,7 +61,8 @@ class SimRenderer {
  private:
   struct PixelView {
     Eigen::Vector3d point_mm;   // world
-    Eigen::Vector3f d_point_du;  // mm per pixel along the image row, on the tangent plane
+    Eigen::Vector3f d_point_du = Eigen::Vector3f::Zero();  // mm per pixel along the image row, on the tangent plane
+    Eigen::Vector3f d_point_dv = Eigen::Vector3f::Zero();  // ... down the column (with a filter shift only)
     Eigen::Vector3f albedo;      // linear RGB
     float laser_gain = 0;        // cos(incidence) * distance falloff; 0 when shadowed
     bool hit = false;
@@ -69,6 +70,8 @@ class SimRenderer {
 
   int Channel(int u, int v) const;  // 0, 1, 2 = R, G, B; -1 = mono
   float SiteValue(const Eigen::Vector3f& rgb, int channel) const;
+  // The albedo (background where no surface) seen at image position (u, v), bilinear.
+  Eigen::Vector3f AmbientAlbedo(double u, double v) const;
   void BucketPixelsBySteps();
 
   SimRigConfig rig_;

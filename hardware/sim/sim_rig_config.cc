@@ -96,9 +96,19 @@ void ParseLaser(const JsonFields& f, const Json& s, SimLaserConfig& l) {
   ReadArray(f, s, "laser", "sensor_response_rgb", l.sensor_response_rgb, 0, 1);
 }
 
+void ParseMicrostepError(const JsonFields& f, const Json& s, SimMicrostepErrorConfig& e) {
+  const std::string path = "stepper.microstep_error";
+  CheckKnownKeys(f, s, path, {"full_step_pct", "full_step_phase_deg", "electrical_pct", "electrical_phase_deg"});
+  ReadArray(f, s, path, "full_step_pct", e.full_step_pct, 0, 20);
+  ReadArray(f, s, path, "full_step_phase_deg", e.full_step_phase_deg, -360, 360);
+  ReadArray(f, s, path, "electrical_pct", e.electrical_pct, 0, 20);
+  ReadArray(f, s, path, "electrical_phase_deg", e.electrical_phase_deg, -360, 360);
+}
+
 void ParseStepper(const JsonFields& f, const Json& s, SimStepperConfig& st) {
   CheckKnownKeys(f, s, "stepper", {"backend", "full_steps_per_rev", "microsteps", "gear_ratio", "first_step",
-                                   "step_count"});
+                                   "step_count", "microstep_error"});
+  if (s.contains("microstep_error")) ParseMicrostepError(f, s["microstep_error"], st.microstep_error);
   CheckBackend(f, s, "stepper");
   ReadInteger(f, s, "stepper", "full_steps_per_rev", st.full_steps_per_rev, 4, 10000);
   ReadInteger(f, s, "stepper", "microsteps", st.microsteps, 1, 256);
@@ -108,8 +118,13 @@ void ParseStepper(const JsonFields& f, const Json& s, SimStepperConfig& st) {
 }
 
 void ParseFilter(const JsonFields& f, const Json& s, SimFilterConfig& fi) {
-  CheckKnownKeys(f, s, "filter", {"backend", "laser_transmission", "ambient_transmission"});
+  CheckKnownKeys(f, s, "filter", {"backend", "laser_transmission", "ambient_transmission", "glass_thickness_mm",
+                                  "glass_tilt_deg", "glass_index", "glass_shift_direction_deg"});
   CheckBackend(f, s, "filter");
+  ReadNumber(f, s, "filter", "glass_thickness_mm", fi.glass_thickness_mm, 0, 10);
+  ReadNumber(f, s, "filter", "glass_tilt_deg", fi.glass_tilt_deg, -20, 20);
+  ReadNumber(f, s, "filter", "glass_index", fi.glass_index, 1, 2.5);
+  ReadNumber(f, s, "filter", "glass_shift_direction_deg", fi.glass_shift_direction_deg, -360, 360);
   ReadNumber(f, s, "filter", "laser_transmission", fi.laser_transmission, 0, 1);
   ReadNumber(f, s, "filter", "ambient_transmission", fi.ambient_transmission, 0, 1);
 }
@@ -152,7 +167,32 @@ SimRigConfig Parse(const std::string& text, const std::string& source, SimRigCon
 
 Eigen::Vector3d ToVector(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
+// The rig's microstep error as the rotating model's terms (calibration.h): amplitude A and
+// phase p of A sin(x + p) = A sin(p) cos(x) + A cos(p) sin(x), in degrees at the laser.
+void SetMicrostepTerms(const SimStepperConfig& stepper, core::RotatingPlaneModel* model) {
+  const double full_step_deg = stepper.StepDeg() * stepper.microsteps;
+  const auto& e = stepper.microstep_error;
+  // Periods 4m, 2m (electrical cycle, 1st and 2nd harmonic), m, m/2 (full step).
+  const double amplitude_pct[4] = {e.electrical_pct[0], e.electrical_pct[1], e.full_step_pct[0], e.full_step_pct[1]};
+  const double phase_deg[4] = {e.electrical_phase_deg[0], e.electrical_phase_deg[1], e.full_step_phase_deg[0],
+                               e.full_step_phase_deg[1]};
+  model->microsteps_per_full_step = stepper.microsteps;
+  for (int h = 0; h < 4; ++h) {
+    const double amplitude_deg = amplitude_pct[h] / 100 * full_step_deg, phase = phase_deg[h] * M_PI / 180;
+    model->microstep_terms_deg[2 * h] = amplitude_deg * std::sin(phase);
+    model->microstep_terms_deg[2 * h + 1] = amplitude_deg * std::cos(phase);
+  }
+}
+
 }  // namespace
+
+std::array<double, 2> SimFilterConfig::ImageShiftPx(double pixel_um) const {
+  const double a = glass_tilt_deg * M_PI / 180, n = glass_index;
+  const double shift_mm =
+      glass_thickness_mm * std::sin(a) * (1 - std::cos(a) / std::sqrt(n * n - std::sin(a) * std::sin(a)));
+  const double shift_px = shift_mm / (pixel_um * 1e-3), direction = glass_shift_direction_deg * M_PI / 180;
+  return {shift_px * std::cos(direction), shift_px * std::sin(direction)};
+}
 
 core::Calibration SimRigConfig::TrueCalibration() const {
   core::Calibration cal;
@@ -194,10 +234,16 @@ core::Calibration SimRigConfig::TrueCalibration() const {
   model.plane_at_zero << normal_at_zero, -normal_at_zero.dot(emitter);
   model.step_deg = stepper.StepDeg();
   model.first_step = stepper.first_step;
+  // With effects.microstep_error the true planes turn by the ideal angle plus the error.
+  if (microstep_error && stepper.microsteps >= 2) SetMicrostepTerms(stepper, &model);
   cal.laser.rotating = model;
   cal.laser.first_step = stepper.first_step;
   for (int i = 0; i < stepper.step_count; ++i) cal.laser.planes.push_back(model.PlaneAtStep(stepper.first_step + i));
 
+  if (filter_shift) {
+    const auto shift = filter.ImageShiftPx(camera.pixel_um);
+    cal.filter_shift_px = {shift[0], shift[1]};
+  }
   cal.color.black_dn = camera.black_level_dn;
   cal.color.white_dn = ToVector(camera.color_white_dn);
   return cal;

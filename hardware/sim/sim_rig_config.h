@@ -36,7 +36,20 @@ struct SimLaserConfig {
   std::array<double, 3> sensor_response_rgb{1.0, 0.08, 0.03};  // camera channels at 650 nm
 };
 
+// The driver's repeating microstep angle error (effects.microstep_error), in percent of a
+// full step: the 1st and 2nd harmonic of the full step and of the electrical cycle (4 full
+// steps), each amplitude * sin(2 pi h k / period + phase), k the microstep count from a full
+// step. Real drivers show a few percent (the coil currents' sine/cosine table against the
+// motor's detent torque).
+struct SimMicrostepErrorConfig {
+  std::array<double, 2> full_step_pct{2.0, 0.8};
+  std::array<double, 2> full_step_phase_deg{20, 75};
+  std::array<double, 2> electrical_pct{1.0, 0.4};
+  std::array<double, 2> electrical_phase_deg{140, 260};
+};
+
 struct SimStepperConfig {
+  SimMicrostepErrorConfig microstep_error;
   int full_steps_per_rev = 200;
   int microsteps = 16;
   double gear_ratio = 2.0;
@@ -48,6 +61,16 @@ struct SimStepperConfig {
 struct SimFilterConfig {
   double laser_transmission = 0.92;
   double ambient_transmission = 0.01;
+  // The filter's glass plate (effects.filter_shift), just in front of the sensor: tilted by
+  // glass_tilt_deg about an axis in the sensor plane, it shifts the whole image sideways by
+  // t sin(a) (1 - cos(a) / sqrt(n^2 - sin^2(a))) (a plane-parallel plate), toward the image
+  // direction glass_shift_direction_deg (from +u toward +v).
+  double glass_thickness_mm = 1.0;
+  double glass_tilt_deg = 2.0;
+  double glass_index = 1.52;
+  double glass_shift_direction_deg = 30;
+  // The shift of the laser pictures (filter closed) against the open ones, in pixels.
+  std::array<double, 2> ImageShiftPx(double pixel_um) const;
 };
 
 struct SimRigConfig {
@@ -59,7 +82,7 @@ struct SimRigConfig {
   double ambient_background = 0.02;  // reflectance of what lies behind the scene
   bool support = true;               // the plinth the object rests on
   std::string object = "figurine";   // the built-in object scanned (builtin_objects.h), unless a mesh is given
-  bool speckle = false, microstep_error = false, filter_shift = false;  // later issues
+  bool speckle = false, microstep_error = false, filter_shift = false;  // effects (ARCHITECTURE.md)
 
   // The exact calibration of this rig (camera, every laser plane of the sweep, color response).
   core::Calibration TrueCalibration() const;

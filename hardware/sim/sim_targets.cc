@@ -34,6 +34,14 @@ TargetRenderer::TargetRenderer(const SimRigConfig& rig, const core::Calibration&
   for (int v = 0; v < height_; ++v)
     for (int u = 0; u < width_; ++u)
       rays_in_camera_[std::size_t(v) * width_ + u] = core::PixelRay(truth_.camera, {double(u), double(v)});
+  // Through the closed filter pixel (u, v) sees the ray of (u, v) - shift (sim_rig_config.h).
+  const Eigen::Vector2d shift = truth_.filter_shift_px;
+  if (shift.isZero()) return;
+  shifted_rays_in_camera_.resize(rays_in_camera_.size());
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < height_; ++v)
+    for (int u = 0; u < width_; ++u)
+      shifted_rays_in_camera_[std::size_t(v) * width_ + u] = core::PixelRay(truth_.camera, Eigen::Vector2d(u, v) - shift);
 }
 
 int TargetRenderer::Channel(int u, int v) const {
@@ -55,6 +63,12 @@ float TargetRenderer::AlbedoAt(const Eigen::Vector3d& x, int plane) const {
 
 void TargetRenderer::PrepareView(const TargetPlacement& placement) {
   placement_ = placement;
+  CastView(rays_in_camera_, &view_);
+  shifted_view_.clear();
+  if (!shifted_rays_in_camera_.empty()) CastView(shifted_rays_in_camera_, &shifted_view_);
+}
+
+void TargetRenderer::CastView(const std::vector<Eigen::Vector3d>& rays_in_camera, std::vector<PixelView>* view) const {
   const core::TwoPlaneTarget& t = placement_.target;
   const Eigen::Isometry3d target_from_camera = placement_.world_from_target.inverse() * truth_.camera_from_world.inverse();
   const Eigen::Vector3d origin = target_from_camera.translation();
@@ -62,13 +76,13 @@ void TargetRenderer::PrepareView(const TargetPlacement& placement) {
   const Eigen::Vector3d emitter = placement_.world_from_target.inverse() * truth_.laser.rotating->axis_point_mm;
   const Eigen::Vector3d look_at(rig_.camera.look_at_mm[0], rig_.camera.look_at_mm[1], rig_.camera.look_at_mm[2]);
   const double reference_distance = (look_at - truth_.laser.rotating->axis_point_mm).norm();
-  view_.assign(std::size_t(width_) * height_, PixelView{});
+  view->assign(std::size_t(width_) * height_, PixelView{});
 
 #pragma omp parallel for schedule(dynamic, 8)
   for (int v = 0; v < height_; ++v) {
     for (int u = 0; u < width_; ++u) {
-      PixelView& p = view_[std::size_t(v) * width_ + u];
-      const Eigen::Vector3d dir = rotation * rays_in_camera_[std::size_t(v) * width_ + u];
+      PixelView& p = (*view)[std::size_t(v) * width_ + u];
+      const Eigen::Vector3d dir = rotation * rays_in_camera[std::size_t(v) * width_ + u];
       double t_a = 1e300, t_b = 1e300;
       const bool on_a = HitPlane(t, origin, dir, 0, &t_a), on_b = HitPlane(t, origin, dir, 1, &t_b);
       if (!on_a && !on_b) continue;
@@ -77,7 +91,7 @@ void TargetRenderer::PrepareView(const TargetPlacement& placement) {
       p.point_in_target = origin + std::min(t_a, t_b) * dir;
       // The pixel's footprint on the (infinite) plane, from the rays of its neighbours.
       auto on_plane = [&](int uu, int vv) {
-        const Eigen::Vector3d d = rotation * rays_in_camera_[std::size_t(vv) * width_ + uu];
+        const Eigen::Vector3d d = rotation * rays_in_camera[std::size_t(vv) * width_ + uu];
         return Eigen::Vector3d(origin - origin[axis] / d[axis] * d);
       };
       const int u0 = std::max(0, u - 1), u1 = std::min(width_ - 1, u + 1);
@@ -141,11 +155,13 @@ std::vector<float> TargetRenderer::ExpectedSignal(const Lighting& lighting) cons
   }
   const double sigma = rig_.laser.line_sigma_mm;
   const double peak = rig_.laser.peak_dn * laser_t * lighting.exposure_scale;
+  // The closed filter's glass shifts the picture: the view cast through the shifted rays.
+  const std::vector<PixelView>& view = lighting.filter_closed && !shifted_view_.empty() ? shifted_view_ : view_;
 #pragma omp parallel for schedule(static)
   for (int v = 0; v < height_; ++v)
     for (int u = 0; u < width_; ++u) {
       const std::size_t i = std::size_t(v) * width_ + u;
-      const PixelView& p = view_[i];
+      const PixelView& p = view[i];
       const float reflectance = p.plane < 0 ? float(rig_.ambient_background) : p.base;
       signal[i] = float(ambient_t * lighting.exposure_scale) * reflectance * site(u, v);
       if (!laser || p.laser_gain <= 0) continue;

@@ -48,6 +48,8 @@ class TargetRenderer {
     float laser_gain = 0;       // cos(incidence) * distance falloff (in target coordinates)
   };
 
+  // Casts every pixel's ray (per pixel centre, camera frame) onto the target placed.
+  void CastView(const std::vector<Eigen::Vector3d>& rays_in_camera, std::vector<PixelView>* view) const;
   float AlbedoAt(const Eigen::Vector3d& x_in_target, int plane) const;
   int Channel(int u, int v) const;
   std::vector<float> ExpectedSignal(const Lighting& lighting) const;
@@ -56,8 +58,10 @@ class TargetRenderer {
   core::Calibration truth_;
   int width_, height_;
   std::vector<Eigen::Vector3d> rays_in_camera_;  // per pixel centre, (x, y, 1)
+  std::vector<Eigen::Vector3d> shifted_rays_in_camera_;  // through the closed filter's glass; empty: no shift
   TargetPlacement placement_;
   std::vector<PixelView> view_;
+  std::vector<PixelView> shifted_view_;  // the view through the closed filter (with a shift only)
   SensorNoise sensor_{20, 4242};
 };
 

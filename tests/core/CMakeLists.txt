@@ -2,6 +2,7 @@ colorscan_test(test_core
   SOURCES
     test_calibration_file.cc
     test_calibration_math.cc
+    test_microstep_model.cc
     test_camera_model.cc
     test_color_mapping.cc
     test_frame_geometry.cc

@@ -3,6 +3,7 @@ colorscan_test(test_hardware
     test_line_accuracy.cc
     test_sim_geometry.cc
     test_sim_rig.cc
+    test_sim_effects.cc
     test_speckle.cc
   LIBS colorscan_hardware colorscan_core
   LABELS hardware)

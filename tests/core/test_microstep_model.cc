@@ -1,0 +1,127 @@
+// The rotating plane model's microstep correction (calibration.h) and the calibration file's
+// version-2 fields (the correction, the filter shift): fitted on points of a known sweep,
+// written and read back, refused by name when wrong.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "core/calibration/calibration_file.h"
+#include "core/calibration/rotating_plane_fit.h"
+#include "core/common/errors.h"
+
+namespace colorscan::core {
+namespace {
+
+RotatingPlaneModel SweepWithMicrostepError() {
+  RotatingPlaneModel m;
+  m.axis_point_mm = {170, 450, 220};
+  m.axis_dir = Eigen::Vector3d(-0.3, -0.3, 0.9).normalized();
+  const Eigen::Vector3d n0 = m.axis_dir.cross(Eigen::Vector3d(-0.3, -0.95, 0)).normalized();
+  m.plane_at_zero << n0, -n0.dot(m.axis_point_mm);
+  m.step_deg = 0.05625;
+  m.microsteps_per_full_step = 16;
+  m.microstep_terms_deg = {0.006, -0.004, 0.002, 0.001, 0.012, 0.011, -0.005, 0.003};
+  return m;
+}
+
+TEST(MicrostepModel, AngleIsTheStepAnglePlusTheFourHarmonics) {
+  const RotatingPlaneModel m = SweepWithMicrostepError();
+  // Step 8: half a full step, an eighth of the electrical cycle (64).
+  const double expected = 8 * 0.05625 + 0.006 * std::cos(M_PI / 4) - 0.004 * std::sin(M_PI / 4) +
+                          0.002 * std::cos(M_PI / 2) + 0.001 * std::sin(M_PI / 2) + 0.012 * std::cos(M_PI) +
+                          0.011 * std::sin(M_PI) - 0.005 * std::cos(2 * M_PI) + 0.003 * std::sin(2 * M_PI);
+  EXPECT_NEAR(m.AngleDegAtStep(8), expected, 1e-12);
+  // The pattern repeats with the electrical cycle.
+  EXPECT_NEAR(m.AngleDegAtStep(200 + 64) - m.AngleDegAtStep(200), 64 * 0.05625, 1e-12);
+}
+
+TEST(MicrostepModel, FitRecoversTheTermsFromEveryStepsLine) {
+  const RotatingPlaneModel truth = SweepWithMicrostepError();
+  std::vector<StepPoints> steps;
+  std::mt19937 random(5);
+  std::normal_distribution<double> noise(0, 0.005);
+  for (int k = 0; k < 390; ++k) {
+    const Eigen::Vector4d plane = truth.PlaneAtStep(k);
+    const Eigen::Vector3d along = plane.head<3>().cross(truth.axis_dir).normalized();
+    StepPoints s;
+    s.step = k;
+    // Two lines per step, as on two target placements: at 300 and 500 mm from the axis.
+    for (int i = 0; i < 20; ++i)
+      for (double r : {300.0, 500.0})
+        s.points_mm.push_back(truth.axis_point_mm + (r + i * 0.4) * along + 2.0 * (i - 10) * truth.axis_dir +
+                              noise(random) * plane.head<3>());
+    steps.push_back(s);
+  }
+  RotatingPlaneModel guess = truth;  // the geometry roughly right, no microstep terms yet
+  guess.axis_point_mm += Eigen::Vector3d(2, -1, 0);
+  guess.step_deg = 0.05626;
+  guess.microstep_terms_deg = {};
+  double rms = 1;
+  const RotatingPlaneModel fitted = FitRotatingPlane(steps, guess, &rms);
+  EXPECT_LT(rms, 0.006);
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(fitted.microstep_terms_deg[i], truth.microstep_terms_deg[i], 2e-4) << i;
+  const Eigen::Vector3d middle(45, 45, 45);
+  for (int k = 0; k < 390; ++k) {
+    const Eigen::Vector4d t = truth.PlaneAtStep(k), f = fitted.PlaneAtStep(k);
+    EXPECT_NEAR(f.head<3>().dot(middle) + f[3], t.head<3>().dot(middle) + t[3], 0.002) << k;
+  }
+}
+
+Calibration WithBothNewFields() {
+  Calibration cal;
+  cal.camera.width_px = 1280, cal.camera.height_px = 1024;
+  cal.camera.fx_px = cal.camera.fy_px = 3000, cal.camera.cx_px = 640, cal.camera.cy_px = 512;
+  cal.laser.rotating = SweepWithMicrostepError();
+  cal.filter_shift_px = {1.95, 1.13};
+  return cal;
+}
+
+void ExpectRefusedNaming(const std::string& text, const std::string& field) {
+  try {
+    ParseCalibration(text, "cal.json");
+    ADD_FAILURE() << "accepted; expected an error naming " << field;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+  }
+}
+
+TEST(MicrostepModel, CorrectionAndFilterShiftRoundTripInAVersion2File) {
+  const Calibration in = WithBothNewFields();
+  const std::string text = CalibrationToJson(in);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["version"], 2);
+  EXPECT_EQ(j["filter_shift_px"][0], 1.95);
+  const Calibration out = ParseCalibration(text, "cal.json");
+  EXPECT_EQ(out.filter_shift_px, in.filter_shift_px);
+  ASSERT_TRUE(out.laser.rotating.has_value());
+  EXPECT_EQ(out.laser.rotating->microsteps_per_full_step, 16);
+  EXPECT_EQ(out.laser.rotating->microstep_terms_deg, in.laser.rotating->microstep_terms_deg);
+  // Without the new fields the file stays version 1, which older colorscans read.
+  Calibration plain = in;
+  plain.filter_shift_px.setZero();
+  plain.laser.rotating->microsteps_per_full_step = 0;
+  EXPECT_EQ(nlohmann::json::parse(CalibrationToJson(plain))["version"], 1);
+}
+
+TEST(MicrostepModel, BadNewFieldsAreNamed) {
+  nlohmann::json j = nlohmann::json::parse(CalibrationToJson(WithBothNewFields()));
+  auto with = [&](const std::function<void(nlohmann::json&)>& change) {
+    nlohmann::json copy = j;
+    change(copy);
+    return copy.dump();
+  };
+  ExpectRefusedNaming(with([](auto& c) { c["version"] = 1; }), "version");  // a version-1 reader would ignore them
+  ExpectRefusedNaming(with([](auto& c) { c["filter_shift_px"] = {99, 0}; }), "filter_shift_px[0]");
+  ExpectRefusedNaming(with([](auto& c) { c["filter_shift_px"] = "left"; }), "filter_shift_px");
+  ExpectRefusedNaming(with([](auto& c) { c["laser"]["rotating"]["microstep_correction"]["terms_deg"] = {0, 1}; }),
+                      "laser.rotating.microstep_correction.terms_deg");
+  ExpectRefusedNaming(with([](auto& c) { c["laser"]["rotating"]["microstep_correction"]["terms_deg"][3] = 5; }),
+                      "laser.rotating.microstep_correction.terms_deg[3]");
+  ExpectRefusedNaming(with([](auto& c) { c["laser"]["rotating"]["microstep_correction"]["microsteps_per_full_step"] = 1; }),
+                      "laser.rotating.microstep_correction.microsteps_per_full_step");
+}
+
+}  // namespace
+}  // namespace colorscan::core
