@@ -32,6 +32,26 @@ std::optional<Eigen::Vector3d> CameraCentre(const std::string& project_dir, cons
   return calibration.camera_from_world.inverse().translation();
 }
 
+void CheckPlaceByHand(const std::vector<int>& place_by_hand, std::size_t frames) {
+  for (const int f : place_by_hand)
+    if (f <= 0 || std::size_t(f) >= frames)
+      throw core::InputError("merge: place_by_hand: frame " + std::to_string(f) + " is not one of frames 1.." +
+                             std::to_string(frames - 1) + " of the merge (frame 0 defines the model frame)");
+}
+
+// Frames the user asked to place by hand lose their automatic pose (see MergeOptions).
+void LeaveForPlacingByHand(const std::vector<int>& place_by_hand, MergeResult* result) {
+  core::FrameRegistrationResult& r = result->registration;
+  std::string names;
+  for (const int f : place_by_hand) {
+    r.registered[std::size_t(f)] = false;
+    r.model_from_frame[std::size_t(f)] = Eigen::Isometry3d::Identity();
+    names += (names.empty() ? "" : ", ") + result->frame_files[std::size_t(f)];
+  }
+  if (names.empty()) return;
+  r.message += (r.message.empty() ? "" : "; ") + ("left to be placed by hand: " + names);
+}
+
 }  // namespace
 
 void WriteRegistrationJson(const std::string& path, const MergeResult& r) {
@@ -59,6 +79,14 @@ void WriteRegistrationJson(const std::string& path, const MergeResult& r) {
   core::WriteFileAtomically(path, root.dump(2) + "\n");
 }
 
+core::CloudFusionResult FuseRegistered(const MergeResult& result, const core::CloudFusionOptions& fusion) {
+  std::vector<core::FusionFrame> fusion_frames;
+  for (std::size_t f = 0; f < result.frame_files.size(); ++f)
+    if (result.registration.registered[f])
+      fusion_frames.push_back({&result.registration.objects[f], result.registration.model_from_frame[f], result.camera_centre_mm});
+  return core::FuseClouds(fusion_frames, fusion);
+}
+
 MergeResult RunMerge(const MergeOptions& options, core::Progress& progress) {
   if (const std::string bad = options.registration.Validate(); !bad.empty())
     throw core::InputError("merge: registration options: " + bad);
@@ -78,6 +106,7 @@ MergeResult RunMerge(const MergeOptions& options, core::Progress& progress) {
     records.push_back(manifest.frames[std::size_t(index)]);
   }
   if (options.frames.empty()) records = manifest.frames;
+  CheckPlaceByHand(options.place_by_hand, records.size());
   std::vector<core::PointCloud> frames;
   for (const FrameRecord& record : records) {
     progress.Report("reading frames", frames.size(), records.size());
@@ -94,17 +123,15 @@ MergeResult RunMerge(const MergeOptions& options, core::Progress& progress) {
   result.registration = core::RegisterFrames(frames, result.frame_files, registration, progress);
   result.seconds_register = SecondsSince(register_start);
   if (result.registration.cancelled) return result.cancelled = true, result;
+  result.camera_centre_mm = camera;
+  LeaveForPlacingByHand(options.place_by_hand, &result);
   frames.clear();  // the support-free copies in the registration result are what fusion needs
   WriteRegistrationJson(result.registration_path, result);
   if (options.on_registered) options.on_registered(result);
 
   const auto fuse_start = Clock::now();
   progress.Report("fusing the model", 0, 1);
-  std::vector<core::FusionFrame> fusion_frames;
-  for (std::size_t f = 0; f < result.frame_files.size(); ++f)
-    if (result.registration.registered[f])
-      fusion_frames.push_back({&result.registration.objects[f], result.registration.model_from_frame[f], camera});
-  const core::CloudFusionResult fused = core::FuseClouds(fusion_frames, options.fusion);
+  const core::CloudFusionResult fused = FuseRegistered(result, options.fusion);
   core::WritePly(result.model_path, fused.cloud);
   result.model_points = fused.cloud.size();
   result.seconds_fuse = SecondsSince(fuse_start);

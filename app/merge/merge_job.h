@@ -6,6 +6,7 @@
 // color weights by viewing angle).
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct MergeOptions {
   // Called (on the merging thread) once the frames' poses are found, before fusion: the GUI
   // shows the frames moving into place while the model is fused.
   std::function<void(const MergeResult&)> on_registered;
+  // Frames (indexes into `frames`, i.e. the merge's order) whose automatic pose is not used:
+  // they are registered with the others (their pairs still help place them), then left
+  // unplaced for the user to align by hand (app/merge/manual_alignment.h), e.g. a frame the
+  // merge placed wrongly. Frame 0 of the merge defines the model frame and cannot be one.
+  std::vector<int> place_by_hand;
 };
 
 struct MergeResult {
@@ -43,6 +49,7 @@ struct MergeResult {
   core::MeshCleanupReport mesh_report;
   double seconds_register = 0, seconds_fuse = 0, seconds_mesh = 0;
   bool cancelled = false;
+  std::optional<Eigen::Vector3d> camera_centre_mm;  // world coordinates, when the project has a calibration
 };
 
 // Throws core::InputError for a missing/bad project or frame file or a frame index out of range
@@ -51,6 +58,9 @@ struct MergeResult {
 // registration.json and the model of the registered frames have been written, and the message
 // names the frames).
 MergeResult RunMerge(const MergeOptions& options, core::Progress& progress);
+
+// The registered frames of `result` fused into one model (what RunMerge writes).
+core::CloudFusionResult FuseRegistered(const MergeResult& result, const core::CloudFusionOptions& fusion);
 
 // registration.json (docs CLI.md): per frame its file, whether it registered, model_from_frame
 // and its RMS; plus the pairs that became edges.

@@ -205,6 +205,10 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
   if (!prepared[0].coarse->cloud.empty()) centre /= double(prepared[0].coarse->cloud.size());
   graph_options.centre_mm = centre;
   graph_options.anchor = 0;
+  if (o.on_poses)
+    graph_options.on_iteration = [&](const std::vector<Eigen::Isometry3d>& poses, const std::vector<bool>& connected) {
+      o.on_poses({"pose graph", &objects, poses, connected});
+    };
   auto solve = [&] {
     PruneByTriangles(&edges, graph_options);
     for (std::size_t e = 0; e < edges.size(); ++e) edges[e].weight += icp_of_edge[e].fitness;  // ties: the larger overlap
@@ -212,6 +216,7 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     for (const auto& e : edges) weights.push_back(e.weight);
     std::vector<bool> connected;
     const auto initial = SpanningTreePoses(n, edges, weights, graph_options.anchor, &connected);
+    if (o.on_poses) o.on_poses({"initial alignment", &objects, initial, connected});
     return OptimizePoseGraph(initial, &edges, graph_options);
   };
   progress.Report("pose graph", 0, 1);

@@ -4,6 +4,7 @@
 // pose graph over every pair that registered. Frame 0 (or the first registrable frame) defines
 // the model frame. A frame that cannot be registered is reported by name, never placed.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,14 @@
 #include "core/registration/support_removal.h"
 
 namespace colorscan::core {
+
+// The frames' current pose estimate while RegisterFrames runs (for a live view).
+struct PoseEstimate {
+  std::string stage;                                // "initial alignment", "pose graph"
+  const std::vector<PointCloud>* objects = nullptr; // the frames without the support; valid during the call only
+  std::vector<Eigen::Isometry3d> model_from_frame;  // identity for frames not (yet) placed
+  std::vector<bool> placed;
+};
 
 struct FrameRegistrationOptions {
   SupportRemovalOptions support;
@@ -39,6 +48,10 @@ struct FrameRegistrationOptions {
   PoseGraphOptions graph;
   int normal_neighbours = 16;
   std::optional<Eigen::Vector3f> viewpoint_mm;  // the camera centre in the frames' frame, to orient normals
+  // Called on the registering thread with each new pose estimate: once the pairs' initial
+  // alignments give a spanning tree, and after every step of the pose graph. It should return
+  // quickly (a live view keeps the latest and draws it on its own thread).
+  std::function<void(const PoseEstimate&)> on_poses;
   std::string Validate() const;        // empty when valid, else names the bad field
 };
 

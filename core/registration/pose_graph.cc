@@ -171,8 +171,10 @@ PoseGraphResult OptimizePoseGraph(const std::vector<Eigen::Isometry3d>& initial,
     int unknowns = 0;
     for (int k = 0; k < frames; ++k)
       if (k != o.anchor && connected[k]) slot[k] = unknowns, unknowns += 6;
-    for (int it = 0; it < o.max_iterations && unknowns > 0; ++it)
+    for (int it = 0; it < o.max_iterations && unknowns > 0; ++it) {
       if (!Step(&result.model_from_frame, *edges, o.anchor, slot, unknowns)) break;
+      if (o.on_iteration) o.on_iteration(result.model_from_frame, connected);
+    }
     result.connected = connected;
     // Drop the one worst disagreeing edge, then solve again (one at a time: a single wrong
     // edge can make its right neighbours look wrong until it is gone).

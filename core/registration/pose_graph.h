@@ -7,6 +7,7 @@
 // optimum (residual rotation or translation beyond the limits) are dropped and the graph is solved
 // again, until every kept edge agrees.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct PoseGraphOptions {
   double max_edge_translation_mm = 1.0;  // ... and this (at `centre_mm` of frame i)
   Eigen::Vector3d centre_mm = Eigen::Vector3d::Zero();  // where translation residuals are measured
   int anchor = 0;
+  // Called after every Gauss-Newton step with the current poses and which frames are
+  // connected (the GUI shows the frames moving into place as the graph is solved).
+  std::function<void(const std::vector<Eigen::Isometry3d>&, const std::vector<bool>&)> on_iteration;
 };
 
 struct PoseGraphResult {

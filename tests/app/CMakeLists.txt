@@ -69,3 +69,5 @@ target_compile_definitions(test_bad_input PRIVATE COLORSCAN_CLI="$<TARGET_FILE:c
 add_dependencies(test_bad_input colorscan-cli)
 # Laser exposure control in a scan (issue 4): three frames on the simulated rig.
 colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+# Placing a frame by hand from picked point pairs: the solve and its bad picks (issue 7).
+colorscan_test(test_manual_alignment SOURCES test_manual_alignment.cc LIBS colorscan_app colorscan_core LABELS app)
