@@ -26,8 +26,13 @@ colorscan_library(colorscan_ui
   main_window_calibration.cc
   main_window_menus.cc
   main_window_merge.cc
+  main_window_align.cc
   merge/merge_animation.cc
   merge/merge_animation.h
+  merge/live_poses.cc
+  merge/live_poses.h
+  merge/manual_align_panel.cc
+  merge/manual_align_panel.h
   calibration/calibration_charts.cc
   calibration/calibration_charts.h
   calibration/camera_calibration_wizard.cc

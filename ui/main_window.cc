@@ -151,6 +151,7 @@ void MainWindow::CreateDocks() {
   QDockWidget* view = add_dock(view_panel_, tr("View"), QStringLiteral("view_dock"), Qt::RightDockWidgetArea);
   tabifyDockWidget(scan, view);
   CreateMergeDock(scan);
+  CreateAlignDock(scan);
   scan->raise();
   connect(measure_tool_, &MeasureTool::measured, view_panel_, &ViewPanel::SetMeasureText);
   connect(measure_tool_, &MeasureTool::measured, this, [this](const QString& text) {

@@ -31,6 +31,7 @@ class CameraCalibrationWizard;
 class CameraViewPanel;
 class LaserCalibrationWizard;
 class LassoTool;
+class ManualAlignPanel;
 class MergeAnimation;
 class MergePanel;
 class MeasureTool;
@@ -95,6 +96,7 @@ class MainWindow : public QMainWindow {
   ViewPanel* view_panel() const { return view_panel_; }
   MergePanel* merge_panel() const { return merge_panel_; }
   MergeAnimation* merge_animation() const { return merge_animation_; }
+  ManualAlignPanel* align_panel() const { return align_panel_; }
   MeasureTool* measure_tool() const { return measure_tool_; }
   LassoTool* lasso_tool() const { return lasso_tool_; }
   QStringList recent_files() const;
@@ -119,6 +121,7 @@ class MainWindow : public QMainWindow {
   void CreateCalibrationMenu(QToolBar* toolbar);
   void CreateCalibrationSession();
   void CreateMergeDock(QDockWidget* tab_with);
+  void CreateAlignDock(QDockWidget* tab_with);  // main_window_align.cc
   void ShowProjectToMerge(const QString& project_dir);
   void ConnectController();
   void ChooseAndOpenFile();
@@ -153,6 +156,7 @@ class MainWindow : public QMainWindow {
   ViewPanel* view_panel_ = nullptr;
   MergePanel* merge_panel_ = nullptr;
   MergeAnimation* merge_animation_ = nullptr;
+  ManualAlignPanel* align_panel_ = nullptr;
   MeasureTool* measure_tool_ = nullptr;
   LassoTool* lasso_tool_ = nullptr;
   QMenu* recent_menu_ = nullptr;

@@ -23,11 +23,22 @@ void MainWindow::CreateMergeDock(QDockWidget* tab_with) {
   addDockWidget(Qt::RightDockWidgetArea, dock);
   tabifyDockWidget(tab_with, dock);
 
-  connect(merge_panel_, &MergePanel::posesFound, this, [this](const SharedMergeResult& result, const QVector<int>& frames) {
+  // The frames follow the registration's estimates as they come, then its final poses.
+  auto begin_watching = [this] {
     measure_tool_->Clear();
-    merge_animation_->Start(result, frames);
     view_panel_->CloudChanged();                 // the frames' shadings and bounds, once
     view_panel_->SetShading(Shading::kFrame);    // each frame in its own color while they move
+  };
+  connect(merge_panel_, &MergePanel::livePoses, this, [this, begin_watching](const SharedLivePoses& live, const QVector<int>& frames) {
+    const bool first = !merge_animation_->watching();
+    merge_animation_->Follow(live, frames);
+    if (first) begin_watching();
+    statusBar()->showMessage(tr("Registering: frames moving to the current estimate (%1)...").arg(live->stage));
+  });
+  connect(merge_panel_, &MergePanel::posesFound, this, [this, begin_watching](const SharedMergeResult& result, const QVector<int>& frames) {
+    const bool first = !merge_animation_->watching();
+    merge_animation_->Start(result, frames);
+    if (first) begin_watching();
     statusBar()->showMessage(tr("Frames placed: moving them into place while the model is fused..."));
   });
   // The merged model comes once the frames have been seen moving all the way into place.

@@ -8,6 +8,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <limits>
 
 #include <QAction>
 #include <QCheckBox>
@@ -24,6 +26,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/evaluation/ground_truth.h"
+#include "app/merge/merge_accuracy.h"
 #include "app/merge/merge_job.h"
 #include "app/project/project.h"
 #include "app/scan/scan_session.h"
@@ -33,6 +37,7 @@
 #include "tests/ui/pixel_census.h"
 #include "tests/ui/wait_for.h"
 #include "ui/main_window.h"
+#include "ui/merge/manual_align_panel.h"
 #include "ui/merge/merge_animation.h"
 #include "ui/panels/merge_panel.h"
 #include "ui/viewport/measure_tool.h"
@@ -90,6 +95,159 @@ class MergeViewTest : public ::testing::Test {
 
 std::string* MergeViewTest::root_ = nullptr;
 
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+Eigen::Matrix4d MatrixOf(const nlohmann::json& rows) {
+  Eigen::Matrix4d m;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m(r, c) = rows[std::size_t(r)][std::size_t(c)].get<double>();
+  return m;
+}
+
+// Points of `frame` (its own coordinates) whose true place in the model lies on the placed
+// frames' points (within 0.3 mm of one), spread out: each the farthest from those before.
+std::vector<Eigen::Vector3f> MatchablePoints(const core::PointCloud& frame, const Eigen::Isometry3d& true_pose,
+                                             const std::vector<Eigen::Vector3f>& model, std::size_t count) {
+  std::vector<Eigen::Vector3f> candidates;
+  for (std::size_t i = 0; i < frame.size(); i += 97) {
+    const Eigen::Vector3f there = true_pose.cast<float>() * frame.positions_mm[i];
+    const bool on_model = std::any_of(model.begin(), model.end(), [&](const Eigen::Vector3f& m) { return (m - there).squaredNorm() < 0.09f; });
+    if (on_model) candidates.push_back(frame.positions_mm[i]);
+  }
+  std::vector<Eigen::Vector3f> chosen;
+  if (candidates.empty()) return chosen;
+  chosen.push_back(candidates.front());
+  while (chosen.size() < count && chosen.size() < candidates.size()) {
+    auto distance_to_chosen = [&](const Eigen::Vector3f& p) {
+      float nearest = std::numeric_limits<float>::max();
+      for (const auto& c : chosen) nearest = std::min(nearest, (p - c).norm());
+      return nearest;
+    };
+    chosen.push_back(*std::max_element(candidates.begin(), candidates.end(), [&](const auto& a, const auto& b) {
+      return distance_to_chosen(a) < distance_to_chosen(b);
+    }));
+  }
+  return chosen;
+}
+
+TEST_F(MergeViewTest, FramesFollowTheLiveEstimatesThenEndOnTheRegistrationJsonPoses) {
+  QSignalSpy live(panel_, &MergePanel::livePoses);
+  QSignalSpy finished(panel_, &MergePanel::mergeFinished);
+  QSignalSpy animated(window_->merge_animation(), &MergeAnimation::finished);
+  int live_before_result = -1, drawn_before_result = 0, estimates_before_result = 0;
+  bool result_came = false;
+  QObject::connect(panel_, &MergePanel::posesFound, window_.get(), [&] {
+    result_came = true;
+    live_before_result = int(live.size());
+    estimates_before_result = window_->merge_animation()->estimates_followed();
+  });
+  QObject::connect(window_->merge_animation(), &MergeAnimation::stepShown, window_.get(), [&] {
+    if (!result_came) ++drawn_before_result;
+  });
+  QTest::mouseClick(MergeButton(), Qt::LeftButton);
+  ASSERT_TRUE(WaitForMerge(finished)) << panel_->status_text().toStdString();
+  ASSERT_TRUE(finished.front().at(0).toBool()) << panel_->status_text().toStdString();
+  ASSERT_TRUE(WaitFor([&] { return !animated.isEmpty(); }, 60000));
+
+  // Estimates reached the viewport, and were drawn, while the registration still ran.
+  EXPECT_GT(live_before_result, 0);
+  EXPECT_GT(estimates_before_result, 0);
+  EXPECT_GT(drawn_before_result, 0);
+  const QString stage = live.front().at(0).value<SharedLivePoses>()->stage;
+  EXPECT_TRUE(stage == "initial alignment" || stage == "pose graph") << stage.toStdString();
+
+  // The poses drawn last are registration.json's.
+  const nlohmann::json json = ReadJson(project_ + "/registration.json");
+  const auto& shown = window_->merge_animation()->shown_poses();
+  ASSERT_EQ(shown.size(), std::size_t(kFrames));
+  for (std::size_t f = 0; f < shown.size(); ++f) {
+    ASSERT_TRUE(json["frames"][f]["registered"].get<bool>()) << f;
+    const Eigen::Matrix4d written = MatrixOf(json["frames"][f]["model_from_frame"]);
+    EXPECT_LT((shown[f].linear() - written.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(), 1e-9) << f;
+    EXPECT_LT((shown[f].translation() - written.topRightCorner<3, 1>()).norm(), 1e-6) << f;
+  }
+}
+
+TEST_F(MergeViewTest, AlignsAFrameLeftUnplacedByPickedPairsToItsTruePose) {
+  panel_->SetPlaceByHand({2});
+  EXPECT_TRUE(panel_->frame_list()->item(2)->text().contains("(place by hand)"));
+  QSignalSpy finished(panel_, &MergePanel::mergeFinished);
+  QSignalSpy model_shown(window_.get(), &MainWindow::loadFinished);
+  QTest::mouseClick(MergeButton(), Qt::LeftButton);
+  ASSERT_TRUE(WaitForMerge(finished)) << panel_->status_text().toStdString();
+  ASSERT_TRUE(finished.front().at(0).toBool()) << panel_->status_text().toStdString();
+  ASSERT_TRUE(WaitFor([&] { return !model_shown.isEmpty(); }, 60000));  // the model of frames 0 and 1
+  EXPECT_TRUE(panel_->frame_list()->item(2)->text().contains("NOT placed")) << panel_->frame_list()->item(2)->text().toStdString();
+  EXPECT_FALSE(ReadJson(project_ + "/registration.json")["frames"][2]["registered"].get<bool>());
+  const std::size_t model_points_before = core::ReadPly(project_ + "/model.ply").size();
+
+  // The alignment mode, from the Merge panel.
+  auto* align = panel_->findChild<QPushButton*>("merge_align");
+  panel_->frame_list()->setCurrentRow(1);
+  EXPECT_FALSE(align->isEnabled());  // frame 1 is placed
+  panel_->frame_list()->setCurrentRow(2);
+  ASSERT_TRUE(align->isEnabled());
+  QTest::mouseClick(align, Qt::LeftButton);
+  ManualAlignPanel* mode = window_->align_panel();
+  ASSERT_TRUE(mode->active());
+  EXPECT_EQ(mode->merge_index(), 2);
+
+  // Picks at true corresponding points: on the frame (drawn beside the model) and where the
+  // ground truth puts them on the model.
+  const app::GroundTruth truth = app::ReadGroundTruth(project_ + "/ground_truth");
+  const core::PointCloud& frame = panel_->last_result()->registration.objects[2];
+  std::vector<Eigen::Vector3f> model;
+  const auto& shown = window_->cloud_view().cloud().positions_mm;
+  for (std::size_t i = 0; i < shown.size(); ++i)
+    if (window_->cloud_view().frame_of_point()[i] != 2) model.push_back(shown[i]);
+  const std::vector<Eigen::Vector3f> picks = MatchablePoints(frame, truth.model_from_frame[2], model, 4);
+  ASSERT_EQ(picks.size(), 4u);
+  auto pick_pair = [&](const Eigen::Vector3f& p) {
+    ASSERT_TRUE(mode->PickNearest(p + mode->frame_offset_mm()));
+    ASSERT_TRUE(mode->PickNearest(truth.model_from_frame[2].cast<float>() * p));
+  };
+  pick_pair(picks[0]);
+  pick_pair(picks[1]);
+  QTest::mouseClick(mode->findChild<QPushButton*>("align_join"), Qt::LeftButton);
+  EXPECT_TRUE(mode->message_text().contains("pick at least 3")) << mode->message_text().toStdString();
+  EXPECT_FALSE(mode->busy());
+  pick_pair(picks[2]);
+  pick_pair(picks[3]);
+  ASSERT_EQ(mode->pairs().size(), 4u);
+  ASSERT_EQ(mode->residuals_mm().size(), 4u) << mode->message_text().toStdString();
+  for (const double r : mode->residuals_mm()) EXPECT_LT(r, 1.0);
+  window_->findChild<QDockWidget*>("align_dock")->raise();  // (for the screenshot)
+  WaitFor([this] { return window_->viewport()->progressive_complete(); }, 10000);
+  SaveWindowShot(*window_, "gui_align_by_hand");
+
+  QSignalSpy joined(mode, &ManualAlignPanel::joined);
+  QSignalSpy loaded(window_.get(), &MainWindow::loadFinished);
+  QTest::mouseClick(mode->findChild<QPushButton*>("align_join"), Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([&] { return !joined.isEmpty(); }, 120000)) << mode->message_text().toStdString();
+  EXPECT_FALSE(mode->active());
+
+  // registration.json now places frame 2, within the floors of the true pose.
+  const nlohmann::json json = ReadJson(project_ + "/registration.json");
+  ASSERT_TRUE(json["frames"][2]["registered"].get<bool>());
+  std::vector<Eigen::Isometry3d> poses(kFrames);
+  for (int f = 0; f < kFrames; ++f) poses[f].matrix() = MatrixOf(json["frames"][std::size_t(f)]["model_from_frame"]);
+  const app::PoseErrors errors = app::MeasurePoseErrors(poses, {false, false, true}, truth);
+  EXPECT_LT(errors.rotation_deg[2], 0.05);
+  EXPECT_LT(errors.translation_mm[2], 0.05);
+  std::cout << "frame 2 placed by hand: " << errors.rotation_deg[2] << " deg, " << errors.translation_mm[2] << " mm off the truth\n";
+  EXPECT_FALSE(json.contains("message"));  // no frame left unplaced
+  EXPECT_TRUE(panel_->frame_list()->item(2)->text().contains("placed by hand")) << panel_->frame_list()->item(2)->text().toStdString();
+
+  // The model was fused again with the frame, and is what the view shows.
+  ASSERT_TRUE(WaitFor([&] { return !loaded.isEmpty(); }, 60000));
+  const std::size_t model_points = core::ReadPly(project_ + "/model.ply").size();
+  EXPECT_GT(model_points, model_points_before);
+  EXPECT_EQ(window_->cloud_view().point_count(), model_points);
+}
+
 TEST_F(MergeViewTest, MergesTheCheckedFramesWatchingThemMoveIntoPlaceThenShowsTheModel) {
   QSignalSpy poses(panel_, &MergePanel::posesFound);
   QSignalSpy finished(panel_, &MergePanel::mergeFinished);
@@ -120,10 +278,14 @@ TEST_F(MergeViewTest, MergesTheCheckedFramesWatchingThemMoveIntoPlaceThenShowsTh
 
   // Frame 1 was drawn at every step, starting where it was scanned and moving to its pose.
   ASSERT_TRUE(WaitFor([&] { return !loaded.isEmpty(); }, 60000)) << "the merged model was not shown";
-  ASSERT_EQ(int(frame_1_point.size()), MergeAnimation::kSteps + 1);
-  EXPECT_GT((frame_1_point.front() - frame_1_point.back()).norm(), 5.0f);  // it moved
-  const float halfway = (frame_1_point[MergeAnimation::kSteps / 2] - frame_1_point.front()).norm();
-  EXPECT_GT(halfway, 0.1f * (frame_1_point.back() - frame_1_point.front()).norm());  // in steps, not a jump
+  ASSERT_GE(int(frame_1_point.size()), MergeAnimation::kSteps + 1);
+  const float moved = (frame_1_point.back() - frame_1_point.front()).norm();
+  EXPECT_GT(moved, 5.0f);  // it moved
+  // In steps, not a jump: some drawing shows it part of the way.
+  EXPECT_TRUE(std::any_of(frame_1_point.begin(), frame_1_point.end(), [&](const Eigen::Vector3f& p) {
+    const float along = (p - frame_1_point.front()).norm();
+    return along > 0.1f * moved && along < 0.9f * moved;
+  }));
   const auto& result = *poses.front().at(0).value<SharedMergeResult>();
   const Eigen::Vector3f scanned = result.registration.objects[1].positions_mm[0];
   EXPECT_LT((frame_1_point.front() - scanned).norm(), 1e-3f);

@@ -18,12 +18,15 @@
 
 #include "app/merge/merge_job.h"
 #include "app/project/project.h"
+#include "core/registration/frame_registration.h"
 #include "ui/calibration/calibration_charts.h"
 
 namespace colorscan::ui {
 namespace {
 
 std::string Local(const QString& path) { return QFile::encodeName(path).toStdString(); }
+
+constexpr int kByHandRole = Qt::UserRole + 1;  // a frame's item: left for placing by hand
 
 MergeOutcome RunOnWorker(app::MergeOptions options, core::Progress* progress) {
   MergeOutcome outcome;
@@ -53,12 +56,19 @@ class MergePanel::WorkerProgress final : public core::Progress {
 
 MergePanel::MergePanel(QWidget* parent) : QWidget(parent) {
   qRegisterMetaType<SharedMergeResult>();
+  qRegisterMetaType<SharedLivePoses>();
   frames_ = new QListWidget(this);
   frames_->setObjectName(QStringLiteral("merge_frames"));
   merge_ = new QPushButton(tr("Merge checked frames"), this);
   merge_->setObjectName(QStringLiteral("merge_start"));
   cancel_ = new QPushButton(tr("Cancel"), this);
   cancel_->setObjectName(QStringLiteral("merge_cancel"));
+  by_hand_ = new QPushButton(tr("Place by hand"), this);
+  by_hand_->setObjectName(QStringLiteral("merge_place_by_hand"));
+  by_hand_->setToolTip(tr("Leave the selected frame out of the automatic placement, to align it by hand after the merge"));
+  align_ = new QPushButton(tr("Align by hand..."), this);
+  align_->setObjectName(QStringLiteral("merge_align"));
+  align_->setToolTip(tr("Place the selected frame, which the merge did not place, by picking matching points"));
   replace_ = new QCheckBox(tr("Replace the existing model"), this);
   replace_->setObjectName(QStringLiteral("merge_replace"));
   progress_ = new QProgressBar(this);
@@ -73,16 +83,25 @@ MergePanel::MergePanel(QWidget* parent) : QWidget(parent) {
   status_->setWordWrap(true);
   connect(merge_, &QPushButton::clicked, this, &MergePanel::Merge);
   connect(cancel_, &QPushButton::clicked, this, &MergePanel::Cancel);
+  connect(by_hand_, &QPushButton::clicked, this, &MergePanel::TogglePlaceByHand);
+  connect(align_, &QPushButton::clicked, this, [this] {
+    if (const int index = SelectedUnplaced(); index >= 0) emit alignRequested(index);
+  });
+  connect(frames_, &QListWidget::currentRowChanged, this, &MergePanel::UpdateButtons);
   connect(&watcher_, &QFutureWatcher<MergeOutcome>::finished, this, &MergePanel::OnFinished);
 
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(merge_);
   buttons->addWidget(cancel_);
+  auto* by_hand = new QHBoxLayout;
+  by_hand->addWidget(by_hand_);
+  by_hand->addWidget(align_);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(new QLabel(tr("Frames (checked ones are merged):"), this));
   layout->addWidget(frames_, 1);
   layout->addWidget(replace_);
   layout->addLayout(buttons);
+  layout->addLayout(by_hand);
   layout->addWidget(progress_);
   layout->addWidget(stage_);
   layout->addWidget(error_);
@@ -100,6 +119,7 @@ void MergePanel::SetProject(const QString& dir) {
   if (merging_) return;
   project_dir_ = dir;
   frames_->clear();
+  last_result_.reset();
   try {
     const app::ProjectManifest manifest = app::ReadManifest(Local(dir));
     for (const app::FrameRecord& frame : manifest.frames) {
@@ -131,7 +151,9 @@ QString MergePanel::error_text() const { return error_->text(); }
 void MergePanel::SetFrameState(int row, const QString& state, bool bad) {
   QListWidgetItem* item = frames_->item(row);
   if (item == nullptr) return;
-  item->setText(tr("frame %1 \u2014 %2").arg(row).arg(state));
+  const QString by_hand = item->data(kByHandRole).toBool() ? tr(" (place by hand)") : QString();
+  item->setText(tr("frame %1 \u2014 %2%3").arg(row).arg(state, by_hand));
+  item->setData(Qt::UserRole + 2, state);
   item->setForeground(bad ? QColor(0xc0, 0, 0) : palette().text().color());
 }
 
@@ -143,6 +165,8 @@ void MergePanel::ShowStatus(const QString& text, bool bad) {
 void MergePanel::UpdateButtons() {
   merge_->setEnabled(!merging_ && !project_dir_.isEmpty());
   cancel_->setEnabled(merging_);
+  by_hand_->setEnabled(!merging_ && frames_->currentRow() > 0);  // frame 0 defines the model frame
+  align_->setEnabled(!merging_ && SelectedUnplaced() >= 0);
 }
 
 void MergePanel::Merge() {
@@ -158,6 +182,13 @@ void MergePanel::Merge() {
   options.project_dir = Local(project_dir_);
   options.frames.assign(merging_frames_.begin(), merging_frames_.end());
   options.allow_unregistered = true;  // a frame that cannot be placed is named, the others merged
+  for (const int frame : place_by_hand())
+    if (const int index = int(merging_frames_.indexOf(frame)); index > 0) options.place_by_hand.push_back(index);
+  pose_relay_ = std::make_shared<LivePoseRelay>(this, [this](const SharedLivePoses& live) {
+    if (merging_) emit livePoses(live, merging_frames_);
+  });
+  options.registration.on_poses = [relay = pose_relay_](const core::PoseEstimate& estimate) { relay->Offer(estimate); };
+  last_result_.reset();
   options.on_registered = [this](const app::MergeResult& result) {
     auto shared = std::make_shared<const app::MergeResult>(result);
     QMetaObject::invokeMethod(this, [this, shared] { OnPosesFound(shared); }, Qt::QueuedConnection);
@@ -213,7 +244,8 @@ void MergePanel::OnPosesFound(const SharedMergeResult& result) {
     if (registration.registered[std::size_t(i)]) {
       SetFrameState(merging_frames_[i], tr("placed, RMS %1 mm").arg(registration.rms_mm[std::size_t(i)], 0, 'f', 3));
     } else {
-      SetFrameState(merging_frames_[i], tr("NOT placed"), true);
+      const bool by_hand = frames_->item(merging_frames_[i])->data(kByHandRole).toBool();
+      SetFrameState(merging_frames_[i], by_hand ? tr("NOT placed: align it by hand") : tr("NOT placed"), true);
     }
   }
   emit posesFound(result, merging_frames_);
@@ -232,6 +264,8 @@ void MergePanel::OnFinished() {
     return;
   }
   const app::MergeResult& result = *outcome.result;
+  if (!result.cancelled) last_result_ = outcome.result;
+  UpdateButtons();
   if (result.cancelled) {
     for (const int frame : merging_frames_) SetFrameState(frame, tr("not merged (cancelled)"));
     ShowStatus(tr("The merge was cancelled; nothing was written."), false);
@@ -251,6 +285,51 @@ void MergePanel::OnFinished() {
              !problem.isEmpty());
   emit merged(model);
   emit mergeFinished(true, false);
+}
+
+}  // namespace colorscan::ui
+
+namespace colorscan::ui {
+
+void MergePanel::SetPlaceByHand(const QVector<int>& frames) {
+  for (int row = 0; row < frames_->count(); ++row) {
+    QListWidgetItem* item = frames_->item(row);
+    item->setData(kByHandRole, row > 0 && frames.contains(row));
+    SetFrameState(row, item->data(Qt::UserRole + 2).toString());
+  }
+}
+
+QVector<int> MergePanel::place_by_hand() const {
+  QVector<int> frames;
+  for (int row = 0; row < frames_->count(); ++row)
+    if (frames_->item(row)->data(kByHandRole).toBool()) frames.append(row);
+  return frames;
+}
+
+void MergePanel::TogglePlaceByHand() {
+  const int row = frames_->currentRow();
+  if (merging_ || row <= 0) return;
+  QVector<int> frames = place_by_hand();
+  if (frames.contains(row)) frames.removeAll(row); else frames.append(row);
+  SetPlaceByHand(frames);
+}
+
+int MergePanel::SelectedUnplaced() const {
+  if (!last_result_) return -1;
+  const int index = int(merging_frames_.indexOf(frames_->currentRow()));
+  const auto& registered = last_result_->registration.registered;
+  return index >= 0 && std::size_t(index) < registered.size() && !registered[std::size_t(index)] ? index : -1;
+}
+
+void MergePanel::FramePlacedByHand(const SharedMergeResult& result, int merge_index) {
+  last_result_ = result;
+  if (merge_index < 0 || merge_index >= merging_frames_.size()) return;
+  SetFrameState(merging_frames_[merge_index],
+                tr("placed by hand, RMS %1 mm").arg(result->registration.rms_mm[std::size_t(merge_index)], 0, 'f', 3));
+  ShowStatus(tr("Frame %1 placed by hand and the model fused again: %2 (%3 points).")
+                 .arg(merging_frames_[merge_index]).arg(QString::fromStdString(result->model_path)).arg(result->model_points),
+             false);
+  UpdateButtons();
 }
 
 }  // namespace colorscan::ui

@@ -13,6 +13,8 @@
 #include <QVector>
 #include <QWidget>
 
+#include "ui/merge/live_poses.h"
+
 class QCheckBox;
 class QLabel;
 class QListWidget;
@@ -49,6 +51,16 @@ class MergePanel : public QWidget {
   void Merge();
   void Cancel();
   void SetReplace(bool replace);
+  // Frames (project indexes) whose automatic pose is not to be used: they are left for the
+  // user to place by hand (app::MergeOptions::place_by_hand). The button "Place by hand"
+  // toggles the selected frame.
+  void SetPlaceByHand(const QVector<int>& frames);
+  QVector<int> place_by_hand() const;
+  // The last merge's result (null before one finished), and a frame placed by hand since
+  // (`result` is that merge's result with the frame joined).
+  SharedMergeResult last_result() const { return last_result_; }
+  QVector<int> merged_frames() const { return merging_frames_; }
+  void FramePlacedByHand(const SharedMergeResult& result, int merge_index);
 
   QListWidget* frame_list() const { return frames_; }
   QVector<int> checked_frames() const;
@@ -60,6 +72,11 @@ class MergePanel : public QWidget {
   // On the GUI thread: the registered frames (registration.objects, model_from_frame), the
   // frames' indexes in the project.
   void posesFound(const colorscan::ui::SharedMergeResult& result, const QVector<int>& frames);
+  // On the GUI thread, while the registration runs: its latest pose estimate (at most one
+  // queued at a time; estimates that came meanwhile are skipped).
+  void livePoses(const colorscan::ui::SharedLivePoses& poses, const QVector<int>& frames);
+  // "Align by hand" on a frame the last merge did not place (its index in the merge).
+  void alignRequested(int merge_index);
   void merged(const QString& model_path);
   void mergeFinished(bool ok, bool cancelled);
 
@@ -71,10 +88,14 @@ class MergePanel : public QWidget {
   void SetFrameState(int row, const QString& state, bool bad = false);
   void ShowStatus(const QString& text, bool bad);
   void UpdateButtons();
+  void TogglePlaceByHand();
+  int SelectedUnplaced() const;  // the selected frame's merge index when the last merge left it unplaced, else -1
 
   QListWidget* frames_ = nullptr;
   QPushButton* merge_ = nullptr;
   QPushButton* cancel_ = nullptr;
+  QPushButton* by_hand_ = nullptr;
+  QPushButton* align_ = nullptr;
   QCheckBox* replace_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* stage_ = nullptr;
@@ -85,9 +106,12 @@ class MergePanel : public QWidget {
   QVector<int> merging_frames_;  // project frame indexes, in the merge's order
   bool merging_ = false;
   std::unique_ptr<WorkerProgress> worker_progress_;
+  std::shared_ptr<LivePoseRelay> pose_relay_;
+  SharedMergeResult last_result_;
   QFutureWatcher<MergeOutcome> watcher_;
 };
 
 }  // namespace colorscan::ui
 
 Q_DECLARE_METATYPE(colorscan::ui::SharedMergeResult)
+Q_DECLARE_METATYPE(colorscan::ui::SharedLivePoses)

@@ -54,13 +54,17 @@ SceneOverlay::SceneOverlay(VtkViewport* viewport) : impl_(std::make_unique<Impl>
 
 SceneOverlay::~SceneOverlay() = default;
 
-void SceneOverlay::SetMarkers(const std::vector<Eigen::Vector3f>& points_mm) {
+void SceneOverlay::SetMarkers(const std::vector<Eigen::Vector3f>& points_mm) { DrawMarkers(points_mm, false); }
+
+void SceneOverlay::SetMarkerPairs(const std::vector<Eigen::Vector3f>& points_mm) { DrawMarkers(points_mm, true); }
+
+void SceneOverlay::DrawMarkers(const std::vector<Eigen::Vector3f>& points_mm, bool pairs_only) {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> vertices, lines;
   for (const Eigen::Vector3f& p : points_mm) {
     const vtkIdType id = points->InsertNextPoint(p.x(), p.y(), p.z());
     vertices->InsertNextCell(1, &id);
-    if (id > 0) {
+    if (id > 0 && (!pairs_only || id % 2 == 1)) {
       const vtkIdType segment[2] = {id - 1, id};
       lines->InsertNextCell(2, segment);
     }

@@ -21,9 +21,12 @@ class SceneOverlay {
 
   // Markers at `points_mm`, consecutive ones joined by a line.
   void SetMarkers(const std::vector<Eigen::Vector3f>& points_mm);
+  // Markers at `points_mm`, joined two by two (0 with 1, 2 with 3, ...): picked point pairs.
+  void SetMarkerPairs(const std::vector<Eigen::Vector3f>& points_mm);
   void SetBoxOutline(const std::optional<Eigen::AlignedBox3f>& box_mm);
 
  private:
+  void DrawMarkers(const std::vector<Eigen::Vector3f>& points_mm, bool pairs_only);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
