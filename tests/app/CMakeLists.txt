@@ -82,3 +82,5 @@ add_dependencies(test_check_cli colorscan-cli)
 # on OpenCV's sample photographs (opencv-doc), and the OpenCV YAML files.
 colorscan_test(test_planar_calibration SOURCES test_planar_calibration.cc
   LIBS colorscan_app opencv_calib3d opencv_imgcodecs opencv_core LABELS app)
+# Placing a frame by hand from picked point pairs: the solve and its bad picks (issue 7).
+colorscan_test(test_manual_alignment SOURCES test_manual_alignment.cc LIBS colorscan_app colorscan_core LABELS app)
