@@ -63,6 +63,7 @@ colorscan_library(colorscan_ui
   rig/live_picture.h
   rig/rig_controller.cc
   rig/rig_controller.h
+  viewport/click_detector.h
   viewport/lasso_tool.cc
   viewport/lasso_tool.h
   viewport/measure_tool.cc

@@ -6,7 +6,6 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QMouseEvent>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -21,7 +20,6 @@
 namespace colorscan::ui {
 namespace {
 
-constexpr double kClickSlopPx = 4.0;  // a press and release further apart is a drag (the camera turns)
 constexpr float kGapMm = 20.0f;       // between the model and the frame drawn beside it
 
 QString Xyz(const Eigen::Vector3d& p) {
@@ -50,7 +48,8 @@ ManualAlignPanel::ManualAlignPanel(VtkViewport* viewport, CloudView* view, Scene
   message_->setWordWrap(true);
   table_ = new QTableWidget(0, 3, this);
   table_->setObjectName(QStringLiteral("align_pairs"));
-  table_->setHorizontalHeaderLabels({tr("Frame point (mm)"), tr("Model point (mm)"), tr("Residual (mm)")});
+  table_->setHorizontalHeaderLabels({tr("Frame (mm)"), tr("Model (mm)"), tr("Residual (mm)")});
+  table_->setMinimumWidth(0);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   undo_ = new QPushButton(tr("Undo last pick"), this);
@@ -63,14 +62,15 @@ ManualAlignPanel::ManualAlignPanel(VtkViewport* viewport, CloudView* view, Scene
   connect(join_, &QPushButton::clicked, this, &ManualAlignPanel::RefineAndJoin);
   connect(cancel_, &QPushButton::clicked, this, &ManualAlignPanel::End);
   connect(&watcher_, &QFutureWatcher<JoinOutcome>::finished, this, &ManualAlignPanel::OnJoined);
+  // Two rows, so the dock stays as narrow as the Merge panel (the viewport keeps its width).
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(undo_);
-  buttons->addWidget(join_);
   buttons->addWidget(cancel_);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(message_);
   layout->addWidget(table_, 1);
   layout->addLayout(buttons);
+  layout->addWidget(join_);
   viewport_->installEventFilter(this);
   setEnabled(false);
 }
@@ -240,15 +240,7 @@ QString ManualAlignPanel::message_text() const { return message_->text(); }
 
 bool ManualAlignPanel::eventFilter(QObject* watched, QEvent* event) {
   if (watched != viewport_ || !active()) return false;
-  if (event->type() == QEvent::MouseButtonPress) {
-    const auto* mouse = static_cast<QMouseEvent*>(event);
-    if (mouse->button() == Qt::LeftButton) press_at_ = mouse->position();
-  } else if (event->type() == QEvent::MouseButtonRelease && press_at_) {
-    const auto* mouse = static_cast<QMouseEvent*>(event);
-    const QPointF moved = mouse->position() - *press_at_;
-    press_at_.reset();
-    if (mouse->button() == Qt::LeftButton && moved.manhattanLength() <= kClickSlopPx) PickAt(mouse->position());
-  }
+  if (const std::optional<QPointF> click = clicks_.Feed(event)) PickAt(*click);
   return false;  // the viewport still turns the camera on drags
 }
 

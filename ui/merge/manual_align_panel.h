@@ -19,6 +19,7 @@
 
 #include "app/merge/manual_alignment.h"
 #include "ui/panels/merge_panel.h"
+#include "ui/viewport/click_detector.h"
 
 class QLabel;
 class QPushButton;
@@ -101,7 +102,7 @@ class ManualAlignPanel : public QWidget {
   std::vector<app::PickedPair> pairs_;
   std::vector<Eigen::Vector3f> shown_picks_mm_;  // the pairs' points as drawn, two by two
   std::vector<double> residuals_mm_;
-  std::optional<QPointF> press_at_;
+  ClickDetector clicks_;  // clicks pick, drags turn the camera
   QFutureWatcher<JoinOutcome> watcher_;
 };
 

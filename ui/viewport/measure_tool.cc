@@ -1,7 +1,6 @@
 #include "ui/viewport/measure_tool.h"
 
 #include <QEvent>
-#include <QMouseEvent>
 
 #include "ui/viewport/cloud_view.h"
 #include "ui/viewport/scene_overlay.h"
@@ -9,8 +8,6 @@
 
 namespace colorscan::ui {
 namespace {
-
-constexpr double kClickSlopPx = 4.0;  // a press and release further apart is a drag
 
 QString Coordinates(const Eigen::Vector3f& p) {
   return QStringLiteral("x %1  y %2  z %3 mm")
@@ -61,17 +58,7 @@ QString MeasureTool::text() const {
 
 bool MeasureTool::eventFilter(QObject* watched, QEvent* event) {
   if (watched != viewport_ || !enabled_) return false;
-  if (event->type() == QEvent::MouseButtonPress) {
-    const auto* mouse = static_cast<QMouseEvent*>(event);
-    if (mouse->button() == Qt::LeftButton) press_at_ = mouse->position();
-  } else if (event->type() == QEvent::MouseButtonRelease && press_at_) {
-    const auto* mouse = static_cast<QMouseEvent*>(event);
-    const QPointF moved = mouse->position() - *press_at_;
-    press_at_.reset();
-    if (mouse->button() == Qt::LeftButton && moved.manhattanLength() <= kClickSlopPx) {
-      PickAt(mouse->position());
-    }
-  }
+  if (const std::optional<QPointF> click = clicks_.Feed(event)) PickAt(*click);
   return false;  // the viewport (VTK's camera style) still sees every event
 }
 

@@ -11,6 +11,8 @@
 #include <QPointF>
 #include <QString>
 
+#include "ui/viewport/click_detector.h"
+
 namespace colorscan::ui {
 
 class CloudView;
@@ -48,7 +50,7 @@ class MeasureTool : public QObject {
   const CloudView* cloud_;
   SceneOverlay* overlay_;
   bool enabled_ = false;
-  std::optional<QPointF> press_at_;
+  ClickDetector clicks_;
   std::vector<Eigen::Vector3f> picks_mm_;
 };
 
