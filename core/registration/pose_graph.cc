@@ -172,8 +172,9 @@ PoseGraphResult OptimizePoseGraph(const std::vector<Eigen::Isometry3d>& initial,
     for (int k = 0; k < frames; ++k)
       if (k != o.anchor && connected[k]) slot[k] = unknowns, unknowns += 6;
     for (int it = 0; it < o.max_iterations && unknowns > 0; ++it) {
-      if (!Step(&result.model_from_frame, *edges, o.anchor, slot, unknowns)) break;
+      const bool moved = Step(&result.model_from_frame, *edges, o.anchor, slot, unknowns);
       if (o.on_iteration) o.on_iteration(result.model_from_frame, connected);
+      if (!moved) break;
     }
     result.connected = connected;
     // Drop the one worst disagreeing edge, then solve again (one at a time: a single wrong

@@ -158,6 +158,11 @@ TEST_F(MergeViewTest, FramesFollowTheLiveEstimatesThenEndOnTheRegistrationJsonPo
   EXPECT_GT(drawn_before_result, 0);
   const QString stage = live.front().at(0).value<SharedLivePoses>()->stage;
   EXPECT_TRUE(stage == "initial alignment" || stage == "pose graph") << stage.toStdString();
+  // What the live view cost the merge (docs/BENCHMARKS.md; a figure, not a test).
+  ASSERT_NE(panel_->pose_relay(), nullptr);
+  std::cout << "live poses: " << panel_->pose_relay()->offered() << " estimates offered, " << live.size()
+            << " delivered, " << 1000 * panel_->pose_relay()->seconds_offering() << " ms on the registering thread, registration "
+            << panel_->last_result()->seconds_register << " s\n";
 
   // The poses drawn last are registration.json's.
   const nlohmann::json json = ReadJson(project_ + "/registration.json");

@@ -1,5 +1,7 @@
 #include "ui/merge/live_poses.h"
 
+#include <chrono>
+
 #include <QMetaObject>
 
 #include "core/registration/frame_registration.h"
@@ -10,6 +12,7 @@ LivePoseRelay::LivePoseRelay(QObject* receiver, std::function<void(const SharedL
     : receiver_(receiver), deliver_(std::move(deliver)) {}
 
 void LivePoseRelay::Offer(const core::PoseEstimate& estimate) {
+  const auto start = std::chrono::steady_clock::now();
   std::lock_guard guard(lock_);
   ++offered_;
   if (!objects_ && estimate.objects) objects_ = std::make_shared<const std::vector<core::PointCloud>>(*estimate.objects);
@@ -19,10 +22,17 @@ void LivePoseRelay::Offer(const core::PoseEstimate& estimate) {
   live->placed = estimate.placed;
   live->stage = QString::fromStdString(estimate.stage);
   latest_ = std::move(live);
-  if (posted_) return;  // the delivery already queued takes this estimate
-  posted_ = true;
-  QMetaObject::invokeMethod(
-      receiver_, [self = weak_from_this()] { if (const auto relay = self.lock()) relay->Deliver(); }, Qt::QueuedConnection);
+  if (!posted_) {  // else the delivery already queued takes this estimate
+    posted_ = true;
+    QMetaObject::invokeMethod(
+        receiver_, [self = weak_from_this()] { if (const auto relay = self.lock()) relay->Deliver(); }, Qt::QueuedConnection);
+  }
+  seconds_offering_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double LivePoseRelay::seconds_offering() const {
+  std::lock_guard guard(lock_);
+  return seconds_offering_;
 }
 
 int LivePoseRelay::offered() const {

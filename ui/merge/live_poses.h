@@ -39,6 +39,8 @@ class LivePoseRelay : public std::enable_shared_from_this<LivePoseRelay> {
   // the registration runs), the poses each time.
   void Offer(const core::PoseEstimate& estimate);
   int offered() const;
+  // Time the registering thread spent in Offer (the whole cost of the live view to the merge).
+  double seconds_offering() const;
 
  private:
   void Deliver();
@@ -50,6 +52,7 @@ class LivePoseRelay : public std::enable_shared_from_this<LivePoseRelay> {
   SharedLivePoses latest_;
   bool posted_ = false;
   int offered_ = 0;
+  double seconds_offering_ = 0;
 };
 
 }  // namespace colorscan::ui

@@ -61,6 +61,8 @@ class MergePanel : public QWidget {
   SharedMergeResult last_result() const { return last_result_; }
   QVector<int> merged_frames() const { return merging_frames_; }
   void FramePlacedByHand(const SharedMergeResult& result, int merge_index);
+  // The last merge's live pose relay (null before a merge): what the live view cost it.
+  const LivePoseRelay* pose_relay() const { return pose_relay_.get(); }
 
   QListWidget* frame_list() const { return frames_; }
   QVector<int> checked_frames() const;
