@@ -71,3 +71,4 @@ add_dependencies(test_bad_input colorscan-cli)
 colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 # Placing a frame by hand from picked point pairs: the solve and its bad picks (issue 7).
 colorscan_test(test_manual_alignment SOURCES test_manual_alignment.cc LIBS colorscan_app colorscan_core LABELS app)
+target_link_libraries(test_manual_alignment PRIVATE nlohmann_json::nlohmann_json)
