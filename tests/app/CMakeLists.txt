@@ -84,3 +84,4 @@ colorscan_test(test_planar_calibration SOURCES test_planar_calibration.cc
   LIBS colorscan_app opencv_calib3d opencv_imgcodecs opencv_core LABELS app)
 # Placing a frame by hand from picked point pairs: the solve and its bad picks (issue 7).
 colorscan_test(test_manual_alignment SOURCES test_manual_alignment.cc LIBS colorscan_app colorscan_core LABELS app)
+target_link_libraries(test_manual_alignment PRIVATE nlohmann_json::nlohmann_json)
