@@ -1,8 +1,11 @@
 // `scan --resume` carries on with the settings the scan was started with (docs/project-format.md,
 // version 3): the line method and the laser exposure control are kept in the project's plan,
-// so a resumed frame is made exactly like the frames before it. On a noise-free simulated rig
-// (the same pictures every time) a frame scanned again by a resume must equal, byte for byte,
-// the one the first run made; scanned with the defaults it would not.
+// so a resumed frame is made exactly like the frames before it. On a simulated rig without noise
+// and random effects (the same pictures every time) a frame scanned again by a resume must be
+// the one the first run made: the same points of the same laser steps and rows, with the same
+// colors, at the same places to 1e-6 mm (measured: they differ by under 1e-10 mm, float
+// rounding of a process that did not scan frame 0 first). Scanned with the defaults (gaussian,
+// fixed exposure) it is another frame: 20 points more and up to 0.67 mm apart.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +14,7 @@
 #include "app/project/project.h"
 #include "core/common/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/io/ply.h"
 #include "tests/app/cli_runner.h"
 
 namespace colorscan::app {
@@ -23,7 +27,8 @@ class ResumeSettings : public ::testing::Test {
   void SetUp() override {
     dir_ = colorscan::testing::MakeTestFolder("colorscan_resume_settings");
     core::WriteFileAtomically(Path("quiet-rig.json"),
-                              R"({"format": "colorscan-rig", "version": 1, "camera": {"noise": false}})");
+                              R"({"format": "colorscan-rig", "version": 1, "camera": {"noise": false},
+                                  "effects": {"speckle": false, "microstep_error": false, "filter_shift": false}})");
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
@@ -39,6 +44,16 @@ class ResumeSettings : public ::testing::Test {
   fs::path dir_;
 };
 
+// The same points (by laser step and row) with the same colors, each within 1e-6 mm.
+bool SameFrame(const core::PointCloud& a, const core::PointCloud& b) {
+  if (a.size() != b.size() || a.step != b.step || a.row != b.row) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if ((a.positions_mm[i] - b.positions_mm[i]).norm() > 1e-6f) return false;
+    if (a.colors[i] != b.colors[i]) return false;
+  }
+  return true;
+}
+
 TEST_F(ResumeSettings, AResumedScanUsesTheStoredLineMethodAndLaserExposure) {
   const std::string project = Path("p");
   const colorscan::testing::CliRun scan = colorscan::testing::RunCli(
@@ -49,7 +64,8 @@ TEST_F(ResumeSettings, AResumedScanUsesTheStoredLineMethodAndLaserExposure) {
   EXPECT_EQ(plan.line_method, "steger");
   EXPECT_EQ(plan.laser_exposure, "multi");
   EXPECT_EQ(plan.laser_exposure_factors, (std::vector<double>{1, 3}));
-  const std::string first_run = core::ReadWholeFile(project + "/frames/frame_001.ply");
+  const core::PointCloud first_run = core::ReadPly(project + "/frames/frame_001.ply");
+  ASSERT_GT(first_run.size(), 1000u);
 
   // The same project once more, its plan set to the defaults: what a resume that forgot them did.
   const std::string defaults = Path("defaults");
@@ -66,9 +82,9 @@ TEST_F(ResumeSettings, AResumedScanUsesTheStoredLineMethodAndLaserExposure) {
     ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
     ASSERT_EQ(ReadManifest(p).frames.size(), 2u);
   }
-  EXPECT_TRUE(core::ReadWholeFile(project + "/frames/frame_001.ply") == first_run)
+  EXPECT_TRUE(SameFrame(core::ReadPly(project + "/frames/frame_001.ply"), first_run))
       << "the resumed frame differs from the one the first run made with the same settings";
-  EXPECT_FALSE(core::ReadWholeFile(defaults + "/frames/frame_001.ply") == first_run)
+  EXPECT_FALSE(SameFrame(core::ReadPly(defaults + "/frames/frame_001.ply"), first_run))
       << "a resume with the default settings made the same frame: the test cannot tell them apart";
   EXPECT_EQ(ReadManifest(project).plan.line_method, "steger");  // the resume keeps the plan
 }
