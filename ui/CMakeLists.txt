@@ -32,6 +32,8 @@ colorscan_library(colorscan_ui
   calibration/calibration_charts.h
   calibration/camera_calibration_wizard.cc
   calibration/camera_calibration_wizard.h
+  calibration/check_calibration_wizard.cc
+  calibration/check_calibration_wizard.h
   calibration/laser_calibration_wizard.cc
   calibration/laser_calibration_wizard.h
   calibration/save_calibration_page.cc
@@ -52,6 +54,8 @@ colorscan_library(colorscan_ui
   panels/view_panel.h
   rig/calibration_session.cc
   rig/calibration_session.h
+  rig/check_session.cc
+  rig/check_session.h
   rig/device_tap.cc
   rig/device_tap.h
   rig/live_picture.cc

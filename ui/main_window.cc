@@ -122,9 +122,11 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 // off), then the views go while the viewport they draw into still exists.
 MainWindow::~MainWindow() {
   controller_->RequestCancel();
+  check_session_->Cancel();  // a running check stops at its next step too
   rig_thread_->quit();
   rig_thread_->wait();
   delete calibration_session_;
+  delete check_session_;
   delete controller_;
   measure_tool_->SetEnabled(false);
   lasso_tool_->SetEnabled(false);

@@ -28,6 +28,8 @@ namespace colorscan::ui {
 
 class CalibrationSession;
 class CameraCalibrationWizard;
+class CheckCalibrationWizard;
+class CheckSession;
 class CameraViewPanel;
 class LaserCalibrationWizard;
 class LassoTool;
@@ -84,6 +86,8 @@ class MainWindow : public QMainWindow {
   CameraCalibrationWizard* OpenCameraWizard(int min_views = 6);
   LaserCalibrationWizard* OpenLaserWizard(int step_stride = 1);
   CalibrationSession* calibration_session() const { return calibration_session_; }
+  // The calibration check on a known artifact (Calibrate > Check calibration), likewise.
+  CheckCalibrationWizard* OpenCheckWizard();
 
   VtkViewport* viewport() const { return viewport_; }
   const CloudView& cloud_view() const { return *cloud_view_; }
@@ -146,6 +150,8 @@ class MainWindow : public QMainWindow {
   CalibrationSession* calibration_session_ = nullptr;  // likewise
   QPointer<CameraCalibrationWizard> camera_wizard_;   // while open (deletes itself on close)
   QPointer<LaserCalibrationWizard> laser_wizard_;     // likewise
+  CheckSession* check_session_ = nullptr;             // lives in rig_thread_, deleted after it ends
+  QPointer<CheckCalibrationWizard> check_wizard_;     // while open (deletes itself on close)
   bool rig_simulated_ = false;
   RigPanel* rig_panel_ = nullptr;
   ScanPanel* scan_panel_ = nullptr;

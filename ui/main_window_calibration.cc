@@ -10,9 +10,11 @@
 #include <QToolBar>
 
 #include "ui/calibration/camera_calibration_wizard.h"
+#include "ui/calibration/check_calibration_wizard.h"
 #include "ui/calibration/laser_calibration_wizard.h"
 #include "ui/main_window.h"
 #include "ui/rig/calibration_session.h"
+#include "ui/rig/check_session.h"
 #include "ui/rig/rig_controller.h"
 
 namespace colorscan::ui {
@@ -25,6 +27,8 @@ QString DefaultCalibrationPath(const QString& name) { return QDir::home().filePa
 void MainWindow::CreateCalibrationSession() {
   calibration_session_ = new CalibrationSession(controller_);
   calibration_session_->moveToThread(rig_thread_);
+  check_session_ = new CheckSession(controller_);
+  check_session_->moveToThread(rig_thread_);
   connect(controller_, &RigController::stateChanged, this,
           [this](const RigState& state) { rig_simulated_ = state.simulated; });
   connect(calibration_session_, &CalibrationSession::saved, this, [this](const QString& which, const QString& path) {
@@ -42,9 +46,22 @@ void MainWindow::CreateCalibrationMenu(QToolBar* toolbar) {
   QAction* laser = menu->addAction(tr("&Laser..."), this, [this] { OpenLaserWizard(); });
   laser->setObjectName(QStringLiteral("calibrate_laser_action"));
   laser->setToolTip(tr("Calibrate the laser planes (after the camera)"));
+  QAction* check = menu->addAction(tr("C&heck calibration..."), this, [this] { OpenCheckWizard(); });
+  check->setObjectName(QStringLiteral("calibrate_check_action"));
+  check->setToolTip(tr("Scan a sphere bar or a flat plate and report the VDI/VDE 2634-2 figures"));
   toolbar->addSeparator();
   toolbar->addAction(camera);
   toolbar->addAction(laser);
+}
+
+CheckCalibrationWizard* MainWindow::OpenCheckWizard() {
+  if (check_wizard_ == nullptr) {
+    check_wizard_ = new CheckCalibrationWizard(check_session_, this);
+    check_wizard_->setAttribute(Qt::WA_DeleteOnClose);
+  }
+  check_wizard_->show();
+  check_wizard_->raise();
+  return check_wizard_;
 }
 
 CameraCalibrationWizard* MainWindow::OpenCameraWizard(int min_views) {

@@ -67,3 +67,10 @@ colorscan_warnings(test_gui_signals)
 add_test(NAME test_gui_signals COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_gui_signals>)
 set_tests_properties(test_gui_signals PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK xvfb)
 set_tests_properties(test_ui_calibration test_ui_merge PROPERTIES LABELS gui TIMEOUT 900 RESOURCE_LOCK xvfb)
+
+# The calibration check wizard on the simulated rig (its own executable and ctest test).
+add_executable(test_ui_check pixel_census.cc pixel_census.h test_check_wizard.cc test_main.cc wait_for.h)
+target_link_libraries(test_ui_check PRIVATE colorscan_ui colorscan_app colorscan_core Qt6::Test GTest::gtest)
+colorscan_warnings(test_ui_check)
+add_test(NAME test_ui_check COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_check>)
+set_tests_properties(test_ui_check PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK xvfb)

@@ -1,0 +1,103 @@
+// GUI test of the calibration check wizard (Calibrate > Check calibration) on the simulated
+// rig, walked as a service engineer would: a check cancelled midway (nothing to go on with),
+// then a check of the sphere bar whose figures appear with their limits and verdicts. Under Xvfb.
+
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include "tests/ui/pixel_census.h"
+#include "tests/ui/wait_for.h"
+#include "ui/calibration/check_calibration_wizard.h"
+#include "ui/main_window.h"
+#include "ui/rig/rig_controller.h"
+
+namespace colorscan::ui {
+namespace {
+
+using namespace colorscan::ui::test;
+
+class CheckWizardTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_ = std::make_unique<MainWindow>(MainWindowOptions{.rig_spec = "sim"});
+    QObject::connect(window_->controller(), &RigController::stateChanged, window_.get(),
+                     [this](const RigState& state) { state_ = state; });
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    ASSERT_TRUE(WaitFor([this] { return state_.open; }, 60000)) << "the simulated rig did not open";
+  }
+
+  template <typename T>
+  T* Find(QWidget* parent, const char* name) {
+    T* found = parent->findChild<T*>(QString::fromLatin1(name));
+    EXPECT_NE(found, nullptr) << name;
+    return found;
+  }
+
+  bool NextEnabled(QWizard* wizard) {
+    QAbstractButton* next = wizard->button(QWizard::NextButton);
+    return next->isEnabled() && next->isVisible();
+  }
+
+  std::unique_ptr<MainWindow> window_;
+  RigState state_;
+};
+
+TEST_F(CheckWizardTest, TheCheckPageScansTheSphereBarAndShowsTheFigures) {
+  auto* action = window_->findChild<QAction*>("calibrate_check_action");
+  ASSERT_NE(action, nullptr);
+  action->trigger();
+  action->trigger();  // raises the open one
+  ASSERT_EQ(window_->findChildren<CheckCalibrationWizard*>().size(), 1);
+  auto* wizard = window_->findChild<CheckCalibrationWizard*>();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(wizard));
+  auto* run = Find<QPushButton>(wizard, "check_run");
+  auto* cancel = Find<QPushButton>(wizard, "check_cancel");
+  auto* status = Find<QLabel>(wizard, "check_status");
+  EXPECT_FALSE(NextEnabled(wizard));
+
+  // Cancelled during the sweep: said so, and there is nothing to go on with.
+  Find<QSpinBox>(wizard, "check_positions")->setValue(1);
+  QTest::mouseClick(run, Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([&] { return status->text().contains(QLatin1String("laser sweep")); }, 60000))
+      << status->text().toStdString();
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([&] { return status->text().contains(QLatin1String("cancelled")); }, 60000))
+      << status->text().toStdString();
+  EXPECT_FALSE(NextEnabled(wizard));
+  EXPECT_TRUE(run->isEnabled());
+
+  // The check itself: one position, every fourth laser step (quick, still thousands of points).
+  Find<QSpinBox>(wizard, "check_stride")->setValue(4);
+  EXPECT_EQ(Find<QComboBox>(wizard, "check_artifact")->currentData().toString(), QStringLiteral("sphere-bar"));
+  QTest::mouseClick(run, Qt::LeftButton);
+  ASSERT_TRUE(WaitFor([&] { return NextEnabled(wizard); }, 180000)) << status->text().toStdString();
+  EXPECT_TRUE(status->text().contains(QLatin1String("passed"))) << status->text().toStdString();
+  wizard->next();
+  auto* table = Find<QTableWidget>(wizard, "check_figures");
+  ASSERT_EQ(table->rowCount(), 3);
+  const QStringList symbols = {QStringLiteral("PF"), QStringLiteral("PS"), QStringLiteral("SD")};
+  for (int row = 0; row < 3; ++row) {
+    EXPECT_TRUE(table->item(row, 0)->text().startsWith(symbols[row])) << table->item(row, 0)->text().toStdString();
+    EXPECT_EQ(table->item(row, 3)->text(), QStringLiteral("pass"));
+  }
+  // The spacing error on the simulated rig's true calibration: well inside 0.1 mm.
+  const double sd_mm = table->item(2, 1)->text().split(QLatin1Char(' ')).first().toDouble();
+  EXPECT_LT(std::abs(sd_mm), 0.1);
+  EXPECT_TRUE(Find<QLabel>(wizard, "check_verdict")->text().startsWith(QLatin1String("Check passed")));
+  EXPECT_TRUE(Find<QPlainTextEdit>(wizard, "check_report")->toPlainText().contains(QLatin1String("sphere 2")));
+  SaveWindowShot(*wizard, QStringLiteral("wizard_check_result"));
+  wizard->reject();
+  EXPECT_TRUE(WaitFor([this] { return window_->findChildren<QWizard*>().isEmpty(); }, 5000));
+}
+
+}  // namespace
+}  // namespace colorscan::ui
