@@ -24,6 +24,7 @@
 #include "ui/panels/scan_panel.h"
 #include "ui/panels/view_panel.h"
 #include "ui/rig/calibration_session.h"
+#include "ui/rig/check_session.h"
 #include "ui/rig/rig_controller.h"
 #include "ui/viewport/lasso_tool.h"
 #include "ui/viewport/measure_tool.h"
