@@ -48,6 +48,11 @@ void CheckSession::Run(const QString& artifact_name, int positions, int step_str
       simulated.emplace(hw::OpenRig(SimRigWithArtifact(*open, artifact_spec)));
       rig = &*simulated;
     }
+    // A real rig's positioner asks the operator on the terminal between positions, which
+    // the GUI cannot answer: there the check measures the artifact where it stands.
+    if (!rig->simulation && positions > 1)
+      throw core::InputError("on a real rig the check here measures one position at a time: set Positions to 1, "
+                             "move the artifact between checks (or use colorscan-cli check, which asks)");
     app::ArtifactCheckOptions options;
     options.positions = positions;
     options.frame.step_stride = step_stride;
