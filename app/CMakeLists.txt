@@ -3,6 +3,7 @@ colorscan_library(colorscan_app
   calibration/calibration_capture.cc
   calibration/calibration_report.cc
   calibration/camera_wizard.cc
+  calibration/color_calibration.cc
   calibration/laser_wizard.cc
   calibration/sim_calibration.cc
   calibration/sim_target_views.cc

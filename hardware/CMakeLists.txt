@@ -39,6 +39,8 @@ colorscan_library(colorscan_hardware
   sim/sim_rig_config.cc
   sim/sim_targets.cc
   sim/sim_world.cc
+  sim/sim_color_chart.cc
+  sim/sim_color_response.cc
   ${SIM_DEFAULT_RIG_INC})
 target_include_directories(colorscan_hardware PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(colorscan_hardware

@@ -2,6 +2,7 @@ find_package(CLI11 REQUIRED)
 add_executable(colorscan-cli
   main.cc
   calibrate_command.cc
+  calibrate_color_command.cc
   demo_command.cc
   export_command.cc
   devices_command.cc

@@ -158,6 +158,7 @@ void AddCalibrateCommand(CLI::App& app, Runner& run) {
   laser->add_option("--out", args->out, "CAL.json to write (may be the --calibration file)")->required();
   laser->add_flag("--quiet", args->quiet, "no progress bar");
   laser->callback([args, &run] { run = [args] { return RunLaser(*args); }; });
+  AddCalibrateColorCommand(*calibrate, run);
 }
 
 }  // namespace colorscan::app::cli

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/calibration/color_calibration.h"
 #include "app/calibration/sim_calibration.h"
 #include "app/evaluation/ground_truth.h"
 #include "app/merge/merge_accuracy.h"
@@ -38,6 +39,11 @@ core::Calibration CalibrateBeforeScan(hw::Rig& rig, bool quick, core::Progress& 
   const core::CameraCalibrationResult camera = CalibrateCameraOnSim(rig, options, &calibration);
   core::LaserPlaneCalibrationResult laser;
   if (!CalibrateLaserOnSim(rig, options, progress, &calibration, &laser)) return calibration;  // cancelled: the scan stops at once
+  // The color chart last: its white balance and matrix replace the plate's white balance.
+  const ColorCalibrationResult color =
+      CalibrateColorOnSim(rig, core::ColorChartByName("colorchecker24"), {}, &calibration);
+  (*report)["color_calibration"] = {{"chart_rms", color.fit.rms},
+                                    {"chart_rms_white_balance_only", color.fit.rms_white_balance_only}};
   (*report)["calibration_figures"] = {{"camera_rms_px", camera.rms_px}, {"camera_views", camera.views.size()},
                                       {"laser_model", laser.chosen}, {"laser_rms_mm", calibration.laser.rms_mm},
                                       {"laser_placements", options.laser_placements},

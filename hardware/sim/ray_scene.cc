@@ -9,20 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "core/calibration/color_chart.h"
 #include "core/common/errors.h"
 
 namespace colorscan::hw::sim {
-
-double SrgbToLinear(double srgb_255) {
-  const double c = srgb_255 / 255.0;
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-
-double LinearToSrgb(double linear) {
-  const double c = std::clamp(linear, 0.0, 1.0);
-  return 255.0 * (c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055);
-}
-
 namespace {
 
 struct MeshSurface {
@@ -37,7 +27,9 @@ struct SphereSurface {
   Eigen::Vector3d albedo;
 };
 
-Eigen::Vector3d LinearAlbedo(core::Rgb8 c) { return {SrgbToLinear(c[0]), SrgbToLinear(c[1]), SrgbToLinear(c[2])}; }
+Eigen::Vector3d LinearAlbedo(core::Rgb8 c) {
+  return {core::SrgbToLinear01(c[0]), core::SrgbToLinear01(c[1]), core::SrgbToLinear01(c[2])};
+}
 
 }  // namespace
 

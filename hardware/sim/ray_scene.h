@@ -42,8 +42,4 @@ class RayScene {
   std::unique_ptr<Impl> impl_;
 };
 
-// sRGB 0..255 to linear 0..1, and back (IEC 61966-2-1).
-double SrgbToLinear(double srgb_255);
-double LinearToSrgb(double linear);
-
 }  // namespace colorscan::hw::sim

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "core/camera/camera_model.h"
+#include "hardware/sim/sim_color_response.h"
 #include "hardware/sim/speckle.h"
 
 namespace colorscan::hw::sim {
@@ -132,16 +133,14 @@ std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
   const double ambient_t = lighting.filter_closed ? rig_.filter.ambient_transmission : 1.0;
   const double laser_t = lighting.filter_closed ? rig_.filter.laser_transmission : 1.0;
   std::vector<float> signal(std::size_t(width_) * height_);
-  const Eigen::Vector3f white(float(cam.color_white_dn[0] - cam.black_level_dn),
-                              float(cam.color_white_dn[1] - cam.black_level_dn),
-                              float(cam.color_white_dn[2] - cam.black_level_dn));
+  const Eigen::Matrix3f camera_from_scene = CameraFromScene(cam).cast<float>();
   const Eigen::Vector3f background = Eigen::Vector3f::Constant(float(rig_.ambient_background));
   // Uniform diffuse light: the radiance is the albedo times a constant, whatever the normal.
 #pragma omp parallel for schedule(static)
   for (int v = 0; v < height_; ++v)
     for (int u = 0; u < width_; ++u) {
       const std::size_t i = std::size_t(v) * width_ + u;
-      const Eigen::Vector3f rgb = (view_[i].hit ? view_[i].albedo : background).cwiseProduct(white);
+      const Eigen::Vector3f rgb = camera_from_scene * (view_[i].hit ? view_[i].albedo : background);
       signal[i] = float(ambient_t * lighting.exposure_scale) * SiteValue(rgb, Channel(u, v));
     }
   const int index = lighting.laser_step - rig_.stepper.first_step;

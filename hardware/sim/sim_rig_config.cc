@@ -6,6 +6,7 @@
 
 #include "core/common/errors.h"
 #include "core/io/json_fields.h"
+#include "hardware/sim/sim_color_response.h"
 
 namespace colorscan::hw::sim {
 namespace {
@@ -51,11 +52,24 @@ void CheckBackend(const JsonFields& f, const Json& section, const std::string& p
                                   "\"; a rig of real devices names aravis or gpio for every device, docs/hardware.md)");
 }
 
+void ReadColorCrosstalk(const JsonFields& f, const Json& s, SimCameraConfig& c) {
+  if (!s.contains("color_crosstalk")) return;
+  const Eigen::Matrix3d m = f.Matrix<3, 3>(s["color_crosstalk"], "camera.color_crosstalk");
+  if ((m.array() < -0.5).any() || (m.array() > 1.5).any())
+    f.Fail("camera.color_crosstalk", "3 rows of 3 numbers from -0.5 to 1.5");
+  if (std::abs(m.determinant()) < 0.05) f.Fail("camera.color_crosstalk", "an invertible matrix (the channels must differ)");
+  for (int r = 0; r < 3; ++r)
+    if (m.row(r).sum() <= 0.1) f.Fail("camera.color_crosstalk", "rows whose sum is positive (each channel sees white)");
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) c.color_crosstalk[3 * r + k] = m(r, k);
+}
+
 void ParseCamera(const JsonFields& f, const Json& s, SimCameraConfig& c) {
   CheckKnownKeys(f, s, "camera",
                  {"backend", "width_px", "height_px", "pixel_um", "focal_mm", "f_number", "principal_offset_px",
                   "distortion", "look_at_mm", "distance_mm", "azimuth_deg", "elevation_deg", "pixel_format",
-                  "black_level_dn", "full_well_e", "read_noise_e", "noise", "color_white_dn", "exposure_us"});
+                  "black_level_dn", "full_well_e", "read_noise_e", "noise", "color_white_dn", "exposure_us",
+                  "illuminant_rgb", "color_crosstalk"});
   CheckBackend(f, s, "camera");
   ReadInteger(f, s, "camera", "width_px", c.width_px, 16, 8192);
   ReadInteger(f, s, "camera", "height_px", c.height_px, 16, 8192);
@@ -82,6 +96,8 @@ void ParseCamera(const JsonFields& f, const Json& s, SimCameraConfig& c) {
   for (double w : c.color_white_dn)
     if (w <= c.black_level_dn + 8) f.Fail("camera.color_white_dn", "well above camera.black_level_dn");
   ReadNumber(f, s, "camera", "exposure_us", c.exposure_us, 1, 1e7);
+  ReadArray(f, s, "camera", "illuminant_rgb", c.illuminant_rgb, 0.05, 1);
+  ReadColorCrosstalk(f, s, c);
 }
 
 void ParseLaser(const JsonFields& f, const Json& s, SimLaserConfig& l) {
@@ -200,6 +216,7 @@ core::Calibration SimRigConfig::TrueCalibration() const {
 
   cal.color.black_dn = camera.black_level_dn;
   cal.color.white_dn = ToVector(camera.color_white_dn);
+  cal.color.ccm = TrueColorMatrix(camera);
   return cal;
 }
 

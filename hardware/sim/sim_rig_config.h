@@ -25,6 +25,12 @@ struct SimCameraConfig {
   double read_noise_e = 6;
   bool noise = true;                  // shot and read noise (tests of the geometry turn it off)
   std::array<double, 3> color_white_dn{222, 226, 218};  // a white surface in the color picture
+  // The scene's light per channel (relative) and the sensor's spectral crosstalk (camera
+  // channel from scene R, G, B; row-major): a color picture's value above black is
+  // diag(k) C diag(L) albedo, k scaled so a white surface still gives color_white_dn
+  // (sim_color_response.h). The identity and white light are an ideal camera.
+  std::array<double, 3> illuminant_rgb{1, 1, 1};
+  std::array<double, 9> color_crosstalk{1, 0, 0, 0, 1, 0, 0, 0, 1};
   double exposure_us = 8000;
 };
 

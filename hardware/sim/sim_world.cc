@@ -108,6 +108,7 @@ core::Image8 SimWorld::TakePicture(double exposure_us) {
   lighting.filter_closed = filter_closed_;
   lighting.exposure_scale = exposure_us / rig_.camera.exposure_us;
   const std::uint64_t index = (std::uint64_t(seed_) << 40) + pictures_taken_++;
+  if (chart_) return chart_renderer_->Render(*chart_, lighting, index);
   if (showing_target_) return target_renderer_->Render(lighting, index);
   return renderer_->Render(lighting, index);
 }
@@ -119,6 +120,14 @@ void SimWorld::ShowTarget(const std::optional<TargetPlacement>& placement) {
   if (!target_renderer_) target_renderer_ = std::make_unique<TargetRenderer>(rig_, truth_);
   target_renderer_->PrepareView(*placement);
 }
+
+void SimWorld::ShowColorChart(const std::optional<ColorChartPlacement>& placement) {
+  std::lock_guard lock(mutex_);
+  chart_ = placement;
+  if (placement && !chart_renderer_) chart_renderer_ = std::make_unique<ColorChartRenderer>(rig_, truth_);
+}
+
+bool SimWorld::showing_color_chart() const { std::lock_guard lock(mutex_); return chart_.has_value(); }
 
 bool SimWorld::showing_target() const { std::lock_guard lock(mutex_); return showing_target_; }
 

@@ -15,6 +15,7 @@
 #include "core/calibration/calibration.h"
 #include "core/geometry/point_cloud.h"
 #include "core/image/image.h"
+#include "hardware/sim/sim_color_chart.h"
 #include "hardware/sim/sim_rig_config.h"
 #include "hardware/sim/sim_targets.h"
 
@@ -65,6 +66,10 @@ class SimWorld {
   bool showing_target() const;
   // The renderer of the target shown (tests read true pit pixels); null when none is shown.
   const TargetRenderer* target_renderer() const;
+  // Color calibration: the color chart stands in front of the camera (instead of the object
+  // or a target) until ShowColorChart(std::nullopt).
+  void ShowColorChart(const std::optional<ColorChartPlacement>& placement);
+  bool showing_color_chart() const;
 
  private:
   void RebuildScene();
@@ -85,6 +90,8 @@ class SimWorld {
   std::unique_ptr<SimRenderer> renderer_;
   std::unique_ptr<TargetRenderer> target_renderer_;  // built on first use
   bool showing_target_ = false;
+  std::unique_ptr<ColorChartRenderer> chart_renderer_;  // built on first use
+  std::optional<ColorChartPlacement> chart_;
 };
 
 // Loads a mesh for the simulator (PLY or OBJ with vertex colors or a texture), checks that it

@@ -69,3 +69,8 @@ target_compile_definitions(test_bad_input PRIVATE COLORSCAN_CLI="$<TARGET_FILE:c
 add_dependencies(test_bad_input colorscan-cli)
 # Laser exposure control in a scan (issue 4): three frames on the simulated rig.
 colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+# Color calibration on the simulated chart: detection, the chart's figure, a scan's colors.
+colorscan_test(test_color_calibration SOURCES test_color_calibration.cc LIBS colorscan_app LABELS app)
+colorscan_test(test_calibrate_color_cli SOURCES test_calibrate_color_cli.cc LIBS colorscan_app LABELS cli)
+target_compile_definitions(test_calibrate_color_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_calibrate_color_cli colorscan-cli)
