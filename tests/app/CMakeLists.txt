@@ -74,3 +74,4 @@ colorscan_test(test_color_calibration SOURCES test_color_calibration.cc LIBS col
 colorscan_test(test_calibrate_color_cli SOURCES test_calibrate_color_cli.cc LIBS colorscan_app LABELS cli)
 target_compile_definitions(test_calibrate_color_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_calibrate_color_cli colorscan-cli)
+target_link_libraries(test_color_calibration PRIVATE nlohmann_json::nlohmann_json)

@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "app/calibration/calibration_capture.h"
 #include "app/calibration/color_calibration.h"
@@ -112,17 +115,18 @@ TEST(ColorCalibration, ThePatchesComeWithinThreeOfTheirTrueColors) {
 
 // The scanned object's color error against the simulator's true colors: one frame, every 4th
 // step, scanned with the white balance alone and with the chart's correction.
-double ScannedColorRmse(const core::Calibration& calibration, const std::string& name) {
+double ScannedColorRmse(const core::Calibration& calibration, const std::string& name,
+                        const std::string& rig_spec = "sim") {
   const std::string project = (fs::temp_directory_path() / ("colorscan_color_" + name + "_" + std::to_string(::getpid()))).string();
   fs::remove_all(project);
   PrepareOutputDirectory(project, false);
-  hw::Rig rig = hw::OpenRig("sim");
+  hw::Rig rig = hw::OpenRig(rig_spec);
   ScanOptions options;
   options.frames = 1;
   options.project_dir = project;
   options.frame.step_stride = 4;
   core::SilentProgress progress;
-  ScanProject(rig, calibration, "sim", name, options, progress);
+  ScanProject(rig, calibration, rig_spec, name, options, progress);
   const core::PointCloud frame = core::ReadPly(project + "/frames/frame_000.ply");
   const double rmse = MeasureFrame(frame, ReadGroundTruth(project + "/ground_truth"), 0).color_rmse;
   fs::remove_all(project);
@@ -142,6 +146,31 @@ TEST(ColorCalibration, TheScannedObjectsColorsGetCloserToTheTruth) {
   std::cout << "object color RMSE: white balance only " << before << ", with the chart's matrix " << after << "\n";
   EXPECT_LT(after, before - 1.0);
   EXPECT_LE(after, 8.0);  // the scan's own floor
+}
+
+// The default rig's camera against an ideal one (white light, no crosstalk; the same noise):
+// the matrix amplifies each point's noise by its rows' norms (about 1.3 to 1.5 here), so the
+// corrected colors may be that much noisier than an ideal camera's, but no more.
+TEST(ColorCalibration, CorrectedColorsAreWithinTheMatrixsNoiseGainOfAnIdealCamera) {
+  nlohmann::json ideal = nlohmann::json::parse(hw::sim::DefaultSimRigJson());
+  ideal["camera"]["illuminant_rgb"] = {1, 1, 1};
+  ideal["camera"]["color_crosstalk"] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const std::string rig_file = (fs::temp_directory_path() / ("colorscan_ideal_color_" + std::to_string(::getpid()) + ".json")).string();
+  std::ofstream(rig_file) << ideal.dump(2);
+  hw::Rig ideal_rig = hw::OpenRig(rig_file);
+  const double ideal_rmse = ScannedColorRmse(ideal_rig.simulation->true_calibration(), "ideal", rig_file);
+  hw::Rig rig = hw::OpenRig("sim");
+  core::Calibration with_chart = rig.simulation->true_calibration();
+  const ColorCalibrationResult fit = CalibrateColorOnSim(rig, Chart(), {}, &with_chart);
+  const double after = ScannedColorRmse(with_chart, "chart_vs_ideal");
+  fs::remove(rig_file);
+  double gain = 0;
+  for (int k = 0; k < 3; ++k) gain = std::max(gain, with_chart.color.ccm.row(k).norm());
+  RecordProperty("object_color_rmse_ideal_camera", std::to_string(ideal_rmse));
+  std::cout << "object color RMSE: ideal camera " << ideal_rmse << ", default camera with the chart " << after
+            << " (largest row norm of the matrix " << gain << ")\n";
+  EXPECT_LE(after, gain * ideal_rmse);
+  EXPECT_LT(fit.fit.rms, 3.0);
 }
 
 }  // namespace
