@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -171,6 +172,36 @@ TEST(ColorCalibration, CorrectedColorsAreWithinTheMatrixsNoiseGainOfAnIdealCamer
             << " (largest row norm of the matrix " << gain << ")\n";
   EXPECT_LE(after, gain * ideal_rmse);
   EXPECT_LT(fit.fit.rms, 3.0);
+}
+
+TEST(SimColorResponse, WhiteStillReadsColorWhiteAndTheTrueMatrixUndoesTheRest) {
+  const hw::sim::SimCameraConfig camera = hw::sim::SimRigByName("sim").camera;
+  const Eigen::Matrix3d scene_to_dn = hw::sim::CameraFromScene(camera);
+  const Eigen::Vector3d white_span(camera.color_white_dn[0] - camera.black_level_dn,
+                                   camera.color_white_dn[1] - camera.black_level_dn,
+                                   camera.color_white_dn[2] - camera.black_level_dn);
+  EXPECT_LT((scene_to_dn * Eigen::Vector3d::Ones() - white_span).norm(), 1e-9);
+  const Eigen::Vector3d albedo(0.6, 0.2, 0.05);  // an orange
+  const Eigen::Vector3d balanced = (scene_to_dn * albedo).cwiseQuotient(white_span);
+  EXPECT_GT((balanced - albedo).norm(), 0.01);  // the crosstalk is there
+  EXPECT_LT((hw::sim::TrueColorMatrix(camera) * balanced - albedo).norm(), 1e-9);
+}
+
+TEST(SimColorResponse, ABadColorResponseInARigFileIsRefusedNamingTheField) {
+  const auto refused = [](const std::function<void(nlohmann::json&)>& change, const std::string& field) {
+    nlohmann::json rig = nlohmann::json::parse(hw::sim::DefaultSimRigJson());
+    change(rig);
+    try {
+      hw::sim::ParseSimRig(rig.dump(), "rig.json");
+      ADD_FAILURE() << "accepted " << rig["camera"].dump();
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  refused([](nlohmann::json& r) { r["camera"]["color_crosstalk"] = {{1, 0, 0}, {1, 0, 0}, {0, 0, 1}}; },
+          "camera.color_crosstalk");
+  refused([](nlohmann::json& r) { r["camera"]["color_crosstalk"] = {{1, 0, 0}, {0, 1, 0}}; }, "camera.color_crosstalk");
+  refused([](nlohmann::json& r) { r["camera"]["illuminant_rgb"] = {1, 0, 1}; }, "camera.illuminant_rgb");
 }
 
 }  // namespace
