@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "core/camera/camera_model.h"
+#include "hardware/sim/sim_color_response.h"
 #include "hardware/sim/speckle.h"
 
 namespace colorscan::hw::sim {
@@ -139,9 +140,7 @@ std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
   const double ambient_t = lighting.filter_closed ? rig_.filter.ambient_transmission : 1.0;
   const double laser_t = lighting.filter_closed ? rig_.filter.laser_transmission : 1.0;
   std::vector<float> signal(std::size_t(width_) * height_);
-  const Eigen::Vector3f white(float(cam.color_white_dn[0] - cam.black_level_dn),
-                              float(cam.color_white_dn[1] - cam.black_level_dn),
-                              float(cam.color_white_dn[2] - cam.black_level_dn));
+  const Eigen::Matrix3f camera_from_scene = CameraFromScene(cam).cast<float>();
   // The closed filter's glass shifts the image (sim_rig_config.h): pixel (u, v) then sees what
   // the open camera sees at (u, v) - shift; split into whole pixels and a remainder.
   const Eigen::Vector2d shift = lighting.filter_closed ? truth_.filter_shift_px : Eigen::Vector2d::Zero();
@@ -152,7 +151,7 @@ std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
   for (int v = 0; v < height_; ++v)
     for (int u = 0; u < width_; ++u) {
       const std::size_t i = std::size_t(v) * width_ + u;
-      const Eigen::Vector3f rgb = AmbientAlbedo(u - shift.x(), v - shift.y()).cwiseProduct(white);
+      const Eigen::Vector3f rgb = camera_from_scene * AmbientAlbedo(u - shift.x(), v - shift.y());
       signal[i] = float(ambient_t * lighting.exposure_scale) * SiteValue(rgb, Channel(u, v));
     }
   const int index = lighting.laser_step - rig_.stepper.first_step;

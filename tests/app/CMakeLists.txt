@@ -85,3 +85,9 @@ colorscan_test(test_planar_calibration SOURCES test_planar_calibration.cc
 # Placing a frame by hand from picked point pairs: the solve and its bad picks (issue 7).
 colorscan_test(test_manual_alignment SOURCES test_manual_alignment.cc LIBS colorscan_app colorscan_core LABELS app)
 target_link_libraries(test_manual_alignment PRIVATE nlohmann_json::nlohmann_json)
+# Color calibration on the simulated chart: detection, the chart's figure, a scan's colors.
+colorscan_test(test_color_calibration SOURCES test_color_calibration.cc LIBS colorscan_app LABELS app)
+colorscan_test(test_calibrate_color_cli SOURCES test_calibrate_color_cli.cc LIBS colorscan_app LABELS cli)
+target_compile_definitions(test_calibrate_color_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_calibrate_color_cli colorscan-cli)
+target_link_libraries(test_color_calibration PRIVATE nlohmann_json::nlohmann_json)
