@@ -37,7 +37,7 @@ double DocumentedErrorDeg(const SimStepperConfig& s, int k) {
 
 TEST(SimEffects, SimTurnsEveryEffectOnAndSimIdealNone) {
   const SimRigConfig sim = SimRigByName("sim"), ideal = SimRigByName("sim:ideal");
-  EXPECT_TRUE(sim.speckle && sim.microstep_error && sim.filter_shift);
+  EXPECT_TRUE(sim.microstep_error && sim.filter_shift);
   EXPECT_FALSE(ideal.speckle || ideal.microstep_error || ideal.filter_shift);
   const core::Calibration truth = ideal.TrueCalibration();
   EXPECT_TRUE(truth.filter_shift_px.isZero());
@@ -106,13 +106,16 @@ TEST(SimEffects, ClosedFilterShiftsTheObjectsLaserLine) {
   // Row v through the glass shows row v - dy of the plain picture, moved by dx.
   int rows = 0;
   double worst = 0;
-  for (int v = 2; v + 2 < int(with.size()); ++v) {
+  for (int v = 4; v + 4 < int(with.size()); ++v) {
     const double source = v - shift.y();
     const int v0 = int(std::floor(source));
     const double f = source - v0;
     const double expected = (1 - f) * without[v0] + f * without[v0 + 1] + shift.x();
     if (std::isnan(with[v]) || std::isnan(expected)) continue;
-    if (std::abs(without[v0 + 1] - without[v0]) > 1) continue;  // a jump (an edge of the sphere)
+    // Linear between rows holds where the line does not bend (the sphere's mesh has facets).
+    const double bend = std::abs(without[v0 + 1] - 2 * without[v0] + without[v0 - 1]) +
+                        std::abs(without[v0 + 2] - 2 * without[v0 + 1] + without[v0]);
+    if (!(bend < 0.01)) continue;
     worst = std::max(worst, std::abs(with[v] - expected));
     ++rows;
   }

@@ -16,7 +16,8 @@ namespace colorscan::hw::sim {
 namespace {
 
 TEST(SimRig, DefaultRigHasTheDocumentedGeometry) {
-  const SimRigConfig rig = DefaultSimRig();
+  // The nominal geometry: without the microstep errors (test_sim_effects.cc) the planes turn evenly.
+  const SimRigConfig rig = SimRigByName("sim:ideal");
   const core::Calibration truth = rig.TrueCalibration();
   EXPECT_EQ(truth.camera.width_px, 1280);
   EXPECT_EQ(truth.camera.height_px, 1024);
