@@ -1,5 +1,6 @@
 #include "app/calibration/calibration_report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -51,6 +52,20 @@ std::string LaserCalibrationReport(const core::LaserPlaneCalibrationResult& r) {
         << Format(" %.6f %.4f mm", p.plane[2], p.plane[3]) << ", RMS " << Format("%.4f mm", p.rms_mm) << ", "
         << p.points_a << "/" << p.points_b << ", " << p.lines << " lines" << (p.crosses_both ? ", crosses both" : "")
         << "\n";
+  return out.str();
+}
+
+std::string FilterShiftReport(const core::Calibration& c) {
+  std::ostringstream out;
+  out << "  filter glass shift of the laser pictures: "
+      << Format("(%.3f, %.3f) px", c.filter_shift_px.x(), c.filter_shift_px.y()) << " (undone in triangulation)\n";
+  if (c.laser.rotating && c.laser.rotating->microsteps_per_full_step > 0) {
+    double largest_deg = 0;
+    for (int k = 0; k < 4 * c.laser.rotating->microsteps_per_full_step; ++k)
+      largest_deg = std::max(largest_deg, std::abs(c.laser.rotating->AngleDegAtStep(k) - k * c.laser.rotating->step_deg));
+    out << "  microstep correction of the rotating model: largest " << Format("%.4f deg", largest_deg) << " over "
+        << c.laser.rotating->microsteps_per_full_step << " microsteps per full step\n";
+  }
   return out.str();
 }
 

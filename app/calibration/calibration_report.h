@@ -10,5 +10,7 @@ namespace colorscan::app {
 
 std::string CameraCalibrationReport(const core::CameraCalibrationResult& result);
 std::string LaserCalibrationReport(const core::LaserPlaneCalibrationResult& result);
+// The closed filter's image shift and the rotating model's microstep correction, as stored.
+std::string FilterShiftReport(const core::Calibration& calibration);
 
 }  // namespace colorscan::app

@@ -125,6 +125,7 @@ int RunLaser(const CalibrateArguments& a) {
     return 130;
   }
   std::cout << LaserCalibrationReport(result);
+  std::cout << FilterShiftReport(calibration);
   core::WriteCalibration(a.out, calibration);
   std::cout << "wrote the camera and laser calibration to " << a.out << "\n";
   return 0;

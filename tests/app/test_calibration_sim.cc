@@ -2,7 +2,7 @@
 // target's detection, both wizards walked (with a refused view retaken), the camera and laser
 // figures, and the figure that matters: a scan with the measured calibration. One fixture
 // calibrates once (9 camera views; every 2nd laser step at 3 target placements, seed 1 of the
-// default rig "sim").
+// default rig "sim", with its microstep errors and filter glass shift).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -241,6 +241,33 @@ TEST_F(CalibrationOnSim, RotatingModelServesEveryStepOfTheSweep) {
 
 TEST_F(CalibrationOnSim, LaserIsOffAfterTheSweep) { EXPECT_FALSE(laser_on_after_); }
 
+TEST_F(CalibrationOnSim, TheRigHasMicrostepErrorsAndTheFilterShiftOn) {
+  // The floors above are met with both effects on: the true planes wander off the even sweep.
+  ASSERT_EQ(truth().laser.rotating->microsteps_per_full_step, 16);
+  ASSERT_GT(truth().filter_shift_px.norm(), 1.0);
+}
+
+TEST_F(CalibrationOnSim, FilterShiftIsRecoveredWithinAHundredthOfAPixel) {
+  const Eigen::Vector2d error = calibration_.filter_shift_px - truth().filter_shift_px;
+  std::cout << "filter shift: measured " << calibration_.filter_shift_px.transpose() << " px, truth "
+            << truth().filter_shift_px.transpose() << " px\n";
+  EXPECT_LT(error.norm(), 0.01);
+}
+
+TEST_F(CalibrationOnSim, ModelIsChosenOnlyWhenItPredictsHeldOutStepsBetter) {
+  EXPECT_EQ(laser_->chosen == "rotating", laser_->holdout_rotating_mm <= laser_->holdout_per_step_mm);
+  // The rotating model's microstep correction follows the true error pattern.
+  ASSERT_TRUE(calibration_.laser.rotating.has_value());
+  const auto& fitted = *calibration_.laser.rotating;
+  const auto& truth_model = *truth().laser.rotating;
+  ASSERT_EQ(fitted.microsteps_per_full_step, 16);
+  for (int k = 0; k < 64; ++k) {
+    const double fitted_error = fitted.AngleDegAtStep(k) - k * fitted.step_deg;
+    const double true_error = truth_model.AngleDegAtStep(k) - k * truth_model.step_deg;
+    EXPECT_NEAR(fitted_error - fitted.AngleDegAtStep(0), true_error - truth_model.AngleDegAtStep(0), 0.002) << k;
+  }
+}
+
 TEST_F(CalibrationOnSim, ScanWithTheMeasuredCalibrationIsWithinTwentyPercentOfTheTrueOne) {
   const std::string base = (fs::temp_directory_path() / ("colorscan_calscan_" + std::to_string(::getpid()))).string();
   const double measured = ScanSurfaceRmsMm(*rig_, calibration_, base + "_measured");
@@ -248,8 +275,8 @@ TEST_F(CalibrationOnSim, ScanWithTheMeasuredCalibrationIsWithinTwentyPercentOfTh
   std::cout << "surface RMS: measured calibration " << measured << " mm, true calibration " << true_calibration
             << " mm\n";
   RecordProperty("measured_over_true", std::to_string(measured / true_calibration));
-  // The default rig has none of the extra effects on, so "sim" and "sim:ideal" coincide: both
-  // floors of the issue hold on it.
+  // "sim" has the microstep errors and the filter shift on (speckle off): the issue's floor
+  // for sim is the ratio; the 0.05 mm of sim:ideal holds on this harder rig too.
   EXPECT_LT(measured, 0.05);
   EXPECT_LT(measured, 1.2 * true_calibration);
 }
