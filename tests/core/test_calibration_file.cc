@@ -85,5 +85,58 @@ TEST(CalibrationFile, UnknownExtraFieldsAreAllowed) {
   EXPECT_EQ(ParseCalibration(text, "cal.json").camera.width_px, 1280);
 }
 
+// Version 2: the rotating model's microstep correction and the filter glass shift.
+Calibration WithBothNewFields() {
+  Calibration cal;
+  cal.camera.width_px = 1280, cal.camera.height_px = 1024;
+  cal.camera.fx_px = cal.camera.fy_px = 3000, cal.camera.cx_px = 640, cal.camera.cy_px = 512;
+  RotatingPlaneModel m;
+  m.axis_dir = {0, 0, 1};
+  m.plane_at_zero = {1, 0, 0, -300};
+  m.axis_point_mm = {300, 100, 200};
+  m.step_deg = 0.05625;
+  m.microsteps_per_full_step = 16;
+  m.microstep_terms_deg = {0.006, -0.004, 0.002, 0.001, 0.012, 0.011, -0.005, 0.003};
+  cal.laser.rotating = m;
+  cal.filter_shift_px = {1.95, 1.13};
+  return cal;
+}
+
+TEST(CalibrationFile, MicrostepCorrectionAndFilterShiftRoundTripInAVersion2File) {
+  const Calibration in = WithBothNewFields();
+  const std::string text = CalibrationToJson(in);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["version"], 2);
+  EXPECT_EQ(j["filter_shift_px"][0], 1.95);
+  const Calibration out = ParseCalibration(text, "cal.json");
+  EXPECT_EQ(out.filter_shift_px, in.filter_shift_px);
+  ASSERT_TRUE(out.laser.rotating.has_value());
+  EXPECT_EQ(out.laser.rotating->microsteps_per_full_step, 16);
+  EXPECT_EQ(out.laser.rotating->microstep_terms_deg, in.laser.rotating->microstep_terms_deg);
+  // Without the new fields the file stays version 1, which older colorscans read.
+  Calibration plain = in;
+  plain.filter_shift_px.setZero();
+  plain.laser.rotating->microsteps_per_full_step = 0;
+  EXPECT_EQ(nlohmann::json::parse(CalibrationToJson(plain))["version"], 1);
+}
+
+TEST(CalibrationFile, BadVersion2FieldsAreNamed) {
+  nlohmann::json j = nlohmann::json::parse(CalibrationToJson(WithBothNewFields()));
+  auto with = [&](const std::function<void(nlohmann::json&)>& change) {
+    nlohmann::json copy = j;
+    change(copy);
+    return copy.dump();
+  };
+  ExpectRefusedNaming(with([](auto& c) { c["version"] = 1; }), "version");  // a version-1 reader would ignore them
+  ExpectRefusedNaming(with([](auto& c) { c["filter_shift_px"] = {99, 0}; }), "filter_shift_px[0]");
+  ExpectRefusedNaming(with([](auto& c) { c["filter_shift_px"] = "left"; }), "filter_shift_px");
+  ExpectRefusedNaming(with([](auto& c) { c["laser"]["rotating"]["microstep_correction"]["terms_deg"] = {0, 1}; }),
+                      "laser.rotating.microstep_correction.terms_deg");
+  ExpectRefusedNaming(with([](auto& c) { c["laser"]["rotating"]["microstep_correction"]["terms_deg"][3] = 5; }),
+                      "laser.rotating.microstep_correction.terms_deg[3]");
+  ExpectRefusedNaming(with([](auto& c) { c["laser"]["rotating"]["microstep_correction"]["microsteps_per_full_step"] = 1; }),
+                      "laser.rotating.microstep_correction.microsteps_per_full_step");
+}
+
 }  // namespace
 }  // namespace colorscan::core

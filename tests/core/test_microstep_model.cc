@@ -1,15 +1,10 @@
-// The rotating plane model's microstep correction (calibration.h) and the calibration file's
-// version-2 fields (the correction, the filter shift): fitted on points of a known sweep,
-// written and read back, refused by name when wrong.
+// The rotating plane model's microstep correction (calibration.h): the angle it gives, and
+// its terms fitted on points of a known sweep. (Its file fields: test_calibration_file.cc.)
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include <nlohmann/json.hpp>
-
-#include "core/calibration/calibration_file.h"
 #include "core/calibration/rotating_plane_fit.h"
-#include "core/common/errors.h"
 
 namespace colorscan::core {
 namespace {
@@ -67,60 +62,6 @@ TEST(MicrostepModel, FitRecoversTheTermsFromEveryStepsLine) {
     const Eigen::Vector4d t = truth.PlaneAtStep(k), f = fitted.PlaneAtStep(k);
     EXPECT_NEAR(f.head<3>().dot(middle) + f[3], t.head<3>().dot(middle) + t[3], 0.002) << k;
   }
-}
-
-Calibration WithBothNewFields() {
-  Calibration cal;
-  cal.camera.width_px = 1280, cal.camera.height_px = 1024;
-  cal.camera.fx_px = cal.camera.fy_px = 3000, cal.camera.cx_px = 640, cal.camera.cy_px = 512;
-  cal.laser.rotating = SweepWithMicrostepError();
-  cal.filter_shift_px = {1.95, 1.13};
-  return cal;
-}
-
-void ExpectRefusedNaming(const std::string& text, const std::string& field) {
-  try {
-    ParseCalibration(text, "cal.json");
-    ADD_FAILURE() << "accepted; expected an error naming " << field;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
-}
-
-TEST(MicrostepModel, CorrectionAndFilterShiftRoundTripInAVersion2File) {
-  const Calibration in = WithBothNewFields();
-  const std::string text = CalibrationToJson(in);
-  const nlohmann::json j = nlohmann::json::parse(text);
-  EXPECT_EQ(j["version"], 2);
-  EXPECT_EQ(j["filter_shift_px"][0], 1.95);
-  const Calibration out = ParseCalibration(text, "cal.json");
-  EXPECT_EQ(out.filter_shift_px, in.filter_shift_px);
-  ASSERT_TRUE(out.laser.rotating.has_value());
-  EXPECT_EQ(out.laser.rotating->microsteps_per_full_step, 16);
-  EXPECT_EQ(out.laser.rotating->microstep_terms_deg, in.laser.rotating->microstep_terms_deg);
-  // Without the new fields the file stays version 1, which older colorscans read.
-  Calibration plain = in;
-  plain.filter_shift_px.setZero();
-  plain.laser.rotating->microsteps_per_full_step = 0;
-  EXPECT_EQ(nlohmann::json::parse(CalibrationToJson(plain))["version"], 1);
-}
-
-TEST(MicrostepModel, BadNewFieldsAreNamed) {
-  nlohmann::json j = nlohmann::json::parse(CalibrationToJson(WithBothNewFields()));
-  auto with = [&](const std::function<void(nlohmann::json&)>& change) {
-    nlohmann::json copy = j;
-    change(copy);
-    return copy.dump();
-  };
-  ExpectRefusedNaming(with([](auto& c) { c["version"] = 1; }), "version");  // a version-1 reader would ignore them
-  ExpectRefusedNaming(with([](auto& c) { c["filter_shift_px"] = {99, 0}; }), "filter_shift_px[0]");
-  ExpectRefusedNaming(with([](auto& c) { c["filter_shift_px"] = "left"; }), "filter_shift_px");
-  ExpectRefusedNaming(with([](auto& c) { c["laser"]["rotating"]["microstep_correction"]["terms_deg"] = {0, 1}; }),
-                      "laser.rotating.microstep_correction.terms_deg");
-  ExpectRefusedNaming(with([](auto& c) { c["laser"]["rotating"]["microstep_correction"]["terms_deg"][3] = 5; }),
-                      "laser.rotating.microstep_correction.terms_deg[3]");
-  ExpectRefusedNaming(with([](auto& c) { c["laser"]["rotating"]["microstep_correction"]["microsteps_per_full_step"] = 1; }),
-                      "laser.rotating.microstep_correction.microsteps_per_full_step");
 }
 
 }  // namespace
