@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 #include <Eigen/Geometry>
@@ -142,8 +143,13 @@ RotatingPlaneModel FitSweep(const std::vector<TargetLaserPoints>& steps, const s
     const Eigen::Vector4d plane = model.PlaneAtStep(s.step);
     s.points_mm = Within(s.points_mm, plane, o.max_point_residual_mm);
   }
-  // The second pass also fits the stepper's microstep error terms (calibration.h), from zero.
-  model.microsteps_per_full_step = o.microsteps_per_full_step;
+  // The second pass also fits the stepper's microstep error terms (calibration.h), from zero,
+  // when the swept steps resolve them: the shortest period (m/2 microsteps) needs steps less
+  // than a quarter of a full step apart, else its terms alias (and would mispredict the steps
+  // between).
+  int stride = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) stride = std::gcd(stride, std::abs(points[i].step - points[0].step));
+  if (stride > 0 && 4 * stride < o.microsteps_per_full_step) model.microsteps_per_full_step = o.microsteps_per_full_step;
   return FitRotatingPlane(points, model, rms_mm);
 }
 
@@ -286,6 +292,10 @@ LaserPlaneCalibrationResult CalibrateLaserPlanes(const std::vector<TargetLaserPo
   message << result.per_step.size() << " step(s) with a plane of their own; rotating model RMS " << result.rotating_rms_mm
           << " mm; held-out steps: per-step " << result.holdout_per_step_mm << " mm, rotating "
           << result.holdout_rotating_mm << " mm; using the " << result.chosen << " model";
+  if (model.microsteps_per_full_step > 0)
+    message << " (with its microstep correction over " << model.microsteps_per_full_step << " microsteps per full step)";
+  else if (o.microsteps_per_full_step > 0)
+    message << " (no microstep correction: the steps swept lie too far apart to resolve it)";
   result.message = message.str();
   return result;
 }

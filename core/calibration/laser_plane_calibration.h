@@ -38,7 +38,8 @@ struct LaserPlaneCalibrationOptions {
   double max_point_residual_mm = 0.3; // after a first fit, points farther from the plane are dropped (> 0)
   int holdout_every = 3;              // every Nth crossing step is held out to choose the model (>= 2)
   // The stepper driver's microsteps per full step: the rotating model fits the repeating
-  // microstep angle error over them (calibration.h); 0 fits none (2..256 or 0).
+  // microstep angle error over them (calibration.h) when the swept steps lie less than a
+  // quarter of a full step apart (else its shortest harmonic aliases); 0 fits none (2..256 or 0).
   int microsteps_per_full_step = 16;
   std::string Validate() const;
 };
