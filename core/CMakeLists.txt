@@ -106,6 +106,7 @@ target_sources(colorscan_core PRIVATE
   calibration/opencv_yaml.cc
   calibration/planar_detection.cc
   calibration/planar_target.cc
+  calibration/target_file.cc
   calibration/zhang_calibration.cc
   ${PLANAR_TARGET_INCS})
 # cv::aruco (libopencv-contrib-dev) for ChArUco boards, features2d for the circle grid's blobs.

@@ -58,7 +58,9 @@ std::vector<Eigen::Isometry3d> SimPlanarPlacements(const core::PlanarTarget& tar
     const Pose& pose = kPoses[i];
     const Eigen::Vector3d axis(std::cos(Radians(pose.tilt_axis_deg)), std::sin(Radians(pose.tilt_axis_deg)), 0);
     Eigen::Isometry3d camera_from_target = Eigen::Isometry3d::Identity();
-    camera_from_target.linear() = (Eigen::AngleAxisd(Radians(pose.tilt_deg), axis) *
+    // Circles seen at grazing angles become thin ellipses the grid finder loses: tilted less.
+    const double tilt_deg = target.type == core::PlanarTargetType::kAsymmetricCircles ? pose.tilt_deg * 0.6 : pose.tilt_deg;
+    camera_from_target.linear() = (Eigen::AngleAxisd(Radians(tilt_deg), axis) *
                                    Eigen::AngleAxisd(Radians(pose.turn_deg), Eigen::Vector3d::UnitZ()))
                                       .toRotationMatrix();
     const Eigen::Vector3d direction(pose.shift_x * camera.width_px / camera.fx_px,

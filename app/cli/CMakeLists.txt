@@ -2,6 +2,8 @@ find_package(CLI11 REQUIRED)
 add_executable(colorscan-cli
   main.cc
   calibrate_command.cc
+  opencv_yaml_command.cc
+  planar_calibrate.cc
   demo_command.cc
   export_command.cc
   devices_command.cc

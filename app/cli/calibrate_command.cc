@@ -6,9 +6,11 @@
 #include "app/calibration/camera_wizard.h"
 #include "app/calibration/sim_calibration.h"
 #include "app/cli/commands.h"
+#include "app/cli/planar_calibrate.h"
 #include "app/cli/terminal_progress.h"
 #include "core/calibration/calibration_file.h"
 #include "core/calibration/picture_files.h"
+#include "core/calibration/planar_target.h"
 #include "core/calibration/pit_detection.h"
 #include "core/calibration/target_color.h"
 #include "core/common/errors.h"
@@ -31,10 +33,12 @@ struct CalibrateArguments {
 };
 
 core::TwoPlaneTarget Target(const std::string& spec) {
-  for (const char* planar : {"chessboard", "charuco", "circles"})
-    if (spec.rfind(planar, 0) == 0)
-      throw core::InputError("--target " + spec + ": planar targets are not supported yet; use the two-plane target "
-                             "(drone, or a two-plane target JSON)");
+  if (core::IsPlanarTargetSpec(spec))
+    throw core::InputError("--target " + spec + ": the laser is calibrated on the two-plane target (drone, or a "
+                           "two-plane target JSON); planar boards serve the camera calibration");
+  if (spec != "drone" && !std::filesystem::exists(spec))
+    throw core::InputError("--target " + spec + ": not a known target (drone; planar targets: chessboard, charuco, "
+                           "circles) and no such target JSON file");
   return core::TwoPlaneTargetByName(spec);
 }
 
@@ -80,6 +84,10 @@ core::Calibration CalibrateFromImages(const CalibrateArguments& a, const core::T
 
 int RunCamera(const CalibrateArguments& a) {
   if (a.rig.empty() == a.images.empty()) throw core::InputError("calibrate camera: give either --rig or --images");
+  if (core::IsPlanarTargetSpec(a.target)) {
+    CheckOut(a.out);
+    return RunPlanarCameraCalibration({a.rig, a.images, a.target, a.out, a.views, a.seed});
+  }
   const core::TwoPlaneTarget target = Target(a.target);
   CheckOut(a.out);
   core::Calibration calibration;
@@ -137,10 +145,10 @@ void AddCalibrateCommand(CLI::App& app, Runner& run) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "Calibrate the camera, then the laser planes");
   calibrate->require_subcommand(1);
 
-  CLI::App* camera = calibrate->add_subcommand("camera", "Camera calibration on the two-plane target");
+  CLI::App* camera = calibrate->add_subcommand("camera", "Camera calibration on the two-plane target or a planar board");
   camera->add_option("--rig", args->rig, "sim or sim:ideal (the simulator places the target for each view)");
   camera->add_option("--images", args->images, "a folder of photographs (PNG/JPEG) of the target");
-  camera->add_option("--target", args->target, "drone, or a two-plane target JSON")->capture_default_str();
+  camera->add_option("--target", args->target, "drone, chessboard, charuco, circles, or a target JSON")->capture_default_str();
   camera->add_option("--views", args->views, "simulated rigs: target placements")->check(CLI::Range(1, 12))->capture_default_str();
   camera->add_option("--seed", args->seed, "simulated rigs: noise")->capture_default_str();
   camera->add_option("--out", args->out, "CAL.json to write")->required();
@@ -158,6 +166,7 @@ void AddCalibrateCommand(CLI::App& app, Runner& run) {
   laser->add_option("--out", args->out, "CAL.json to write (may be the --calibration file)")->required();
   laser->add_flag("--quiet", args->quiet, "no progress bar");
   laser->callback([args, &run] { run = [args] { return RunLaser(*args); }; });
+  AddOpenCvYamlCommands(*calibrate, run);
 }
 
 }  // namespace colorscan::app::cli

@@ -17,6 +17,7 @@ void AddDevicesCommand(CLI::App& app, Runner& run);
 void AddCaptureCommand(CLI::App& app, Runner& run);
 void AddRigCommand(CLI::App& app, Runner& run);  // rig check
 void AddCalibrateCommand(CLI::App& app, Runner& run);
+void AddOpenCvYamlCommands(CLI::App& calibrate, Runner& run);  // calibrate export-opencv|import-opencv
 void AddMergeCommand(CLI::App& app, Runner& run);
 void AddSupportBundleCommand(CLI::App& app, Runner& run);
 

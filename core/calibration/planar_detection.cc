@@ -68,6 +68,17 @@ void Charuco(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f
   cv::aruco::detectMarkers(gray, board->dictionary, marker_corners, marker_ids);
   if (marker_ids.empty()) return;
   cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, gray, board, *corners, *ids);
+  if (corners->empty()) return;
+  // Refined again (the interpolation's own refinement leaves a bias of about half a pixel on
+  // the simulated board), with a window that stays within the white margin around the
+  // markers: a marker's edge inside the window would pull the corner.
+  double square_px = 1e9;
+  for (std::size_t i = 0; i + 1 < corners->size(); ++i)
+    if ((*ids)[i + 1] == (*ids)[i] + 1) square_px = std::min(square_px, double(cv::norm((*corners)[i + 1] - (*corners)[i])));
+  const double margin_share = (t.square_mm - t.marker_mm) / (2 * t.square_mm);
+  const int half = std::clamp(int(square_px * margin_share), 2, 15);
+  cv::cornerSubPix(gray, *corners, cv::Size(half, half), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-4));
 }
 
 // The smaller over the larger standard deviation of the points on the board: near 0 when the

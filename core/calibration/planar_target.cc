@@ -6,6 +6,7 @@
 #include <opencv2/aruco.hpp>
 
 #include "core/calibration/charuco_board.h"
+#include "core/calibration/target_file.h"
 #include "core/common/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/json_fields.h"
@@ -82,7 +83,8 @@ std::vector<Eigen::Vector3d> PlanarTarget::Points() const {
     return points;
   }
   if (type == PlanarTargetType::kCharuco) {
-    for (const cv::Point3f& p : MakeCharucoBoard(*this)->chessboardCorners) points.emplace_back(p.x, p.y, 0);
+    const auto board = MakeCharucoBoard(*this);  // held: the corners live in the board
+    for (const cv::Point3f& p : board->chessboardCorners) points.emplace_back(p.x, p.y, 0);
     return points;
   }
   for (int r = 1; r < rows; ++r)
@@ -101,11 +103,7 @@ Eigen::Vector4d PlanarTarget::Extent() const {
 
 PlanarTarget ParsePlanarTarget(const std::string& json_text, const std::string& source_name) {
   const JsonFields f(source_name);
-  const Json root = f.Parse(json_text);
-  if (f.String(f.Get(root, "format", ""), "format") != "colorscan-target") f.Fail("format", "\"colorscan-target\"");
-  const int version = f.Integer(f.Get(root, "version", ""), "version", 0, 1000000);
-  if (version > 1) f.Fail("version", "1 (this file is version " + std::to_string(version) + ", from a newer colorscan)");
-  if (version < 1) f.Fail("version", "1");
+  const Json root = ParseTargetFile(f, json_text);
   PlanarTarget t;
   if (!ParseType(f.String(f.Get(root, "type", ""), "type"), &t.type))
     f.Fail("type", "\"chessboard\", \"charuco\" or \"asymmetric-circles\"");
@@ -128,11 +126,7 @@ PlanarTarget ParsePlanarTarget(const std::string& json_text, const std::string& 
     if (dictionary->bytesList.rows < t.rows * t.columns / 2)
       f.Fail("dictionary", "one with at least " + std::to_string(t.rows * t.columns / 2) + " markers for this board");
   }
-  const std::string problem = t.Validate();
-  if (!problem.empty()) {
-    const auto colon = problem.find(':');
-    f.Fail(problem.substr(0, colon), problem.substr(colon + 2));
-  }
+  FailOnProblem(f, t.Validate());
   return t;
 }
 

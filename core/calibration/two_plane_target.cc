@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/calibration/target_file.h"
 #include "core/common/errors.h"
 #include "core/io/atomic_file.h"
 #include "core/io/json_fields.h"
@@ -40,11 +41,7 @@ Eigen::Vector3d TwoPlaneTarget::PitCenter(TargetPlane plane, int row, int column
 
 TwoPlaneTarget ParseTwoPlaneTarget(const std::string& json_text, const std::string& source_name) {
   const JsonFields f(source_name);
-  const Json root = f.Parse(json_text);
-  if (f.String(f.Get(root, "format", ""), "format") != "colorscan-target") f.Fail("format", "\"colorscan-target\"");
-  const int version = f.Integer(f.Get(root, "version", ""), "version", 0, 1000000);
-  if (version > 1) f.Fail("version", "1 (this file is version " + std::to_string(version) + ", from a newer colorscan)");
-  if (version < 1) f.Fail("version", "1");
+  const Json root = ParseTargetFile(f, json_text);
   if (f.String(f.Get(root, "type", ""), "type") != "two-plane") f.Fail("type", "\"two-plane\"");
   TwoPlaneTarget t;
   if (root.contains("name")) t.name = f.String(root["name"], "name");
@@ -58,11 +55,7 @@ TwoPlaneTarget ParseTwoPlaneTarget(const std::string& json_text, const std::stri
   t.plane_height_mm = f.NumberIn(f.Get(root, "plane_height_mm", ""), "plane_height_mm", 0, 1e5);
   if (root.contains("plate_reflectance")) t.plate_reflectance = f.NumberIn(root["plate_reflectance"], "plate_reflectance", 0.05, 1);
   if (root.contains("pit_reflectance")) t.pit_reflectance = f.NumberIn(root["pit_reflectance"], "pit_reflectance", 0, 1);
-  const std::string problem = t.Validate();
-  if (!problem.empty()) {
-    const auto colon = problem.find(':');
-    f.Fail(problem.substr(0, colon), problem.substr(colon + 2));
-  }
+  FailOnProblem(f, t.Validate());
   return t;
 }
 

@@ -73,3 +73,7 @@ colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS
 # on OpenCV's sample photographs (opencv-doc), and the OpenCV YAML files.
 colorscan_test(test_planar_calibration SOURCES test_planar_calibration.cc
   LIBS colorscan_app opencv_calib3d opencv_imgcodecs opencv_core LABELS app)
+colorscan_test(test_planar_cli SOURCES test_planar_cli.cc
+  LIBS colorscan_app opencv_imgcodecs opencv_core LABELS cli)
+target_compile_definitions(test_planar_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_planar_cli colorscan-cli)

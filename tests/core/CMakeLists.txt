@@ -29,3 +29,5 @@ colorscan_test(test_registration
 # The session log alone (it links only colorscan_log), so it also builds quickly under ThreadSanitizer.
 colorscan_test(test_session_log SOURCES test_session_log.cc LIBS colorscan_log LABELS core)
 target_link_libraries(test_session_log PRIVATE Threads::Threads)
+# The camera as OpenCV FileStorage YAML against cv::FileStorage itself (issue 3).
+colorscan_test(test_opencv_yaml SOURCES test_opencv_yaml.cc LIBS colorscan_core opencv_core LABELS core)
