@@ -3,6 +3,8 @@ add_executable(colorscan-cli
   main.cc
   calibrate_command.cc
   calibrate_color_command.cc
+  opencv_yaml_command.cc
+  planar_calibrate.cc
   demo_command.cc
   export_command.cc
   devices_command.cc

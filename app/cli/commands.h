@@ -18,6 +18,7 @@ void AddCaptureCommand(CLI::App& app, Runner& run);
 void AddRigCommand(CLI::App& app, Runner& run);  // rig check
 void AddCalibrateCommand(CLI::App& app, Runner& run);
 void AddCalibrateColorCommand(CLI::App& calibrate, Runner& run);  // calibrate color, on `calibrate`
+void AddOpenCvYamlCommands(CLI::App& calibrate, Runner& run);  // calibrate export-opencv|import-opencv
 void AddMergeCommand(CLI::App& app, Runner& run);
 void AddSupportBundleCommand(CLI::App& app, Runner& run);
 void AddCheckCommand(CLI::App& app, Runner& run);  // the calibration check (artifacts)

@@ -91,3 +91,7 @@ colorscan_test(test_calibrate_color_cli SOURCES test_calibrate_color_cli.cc LIBS
 target_compile_definitions(test_calibrate_color_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_calibrate_color_cli colorscan-cli)
 target_link_libraries(test_color_calibration PRIVATE nlohmann_json::nlohmann_json)
+colorscan_test(test_planar_cli SOURCES test_planar_cli.cc
+  LIBS colorscan_app opencv_imgcodecs opencv_core LABELS cli)
+target_compile_definitions(test_planar_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_planar_cli colorscan-cli)

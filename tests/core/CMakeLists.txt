@@ -33,3 +33,5 @@ colorscan_test(test_session_log SOURCES test_session_log.cc LIBS colorscan_log L
 target_link_libraries(test_session_log PRIVATE Threads::Threads)
 # The calibration check's figures (VDI/VDE 2634 part 2) and artifact files, on synthetic points.
 colorscan_test(test_vdi2634 SOURCES test_vdi2634.cc LIBS colorscan_core LABELS core)
+# The camera as OpenCV FileStorage YAML against cv::FileStorage itself (issue 3).
+colorscan_test(test_opencv_yaml SOURCES test_opencv_yaml.cc LIBS colorscan_core opencv_core LABELS core)
