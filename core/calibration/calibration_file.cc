@@ -52,7 +52,7 @@ Eigen::Vector4d ParsePlane(const Fields& f, const Json& value, const std::string
   return plane;
 }
 
-// Version 2: laser.rotating.microstep_correction and filter_shift_px (both optional).
+// Version 2: laser.rotating.microstep_correction, filter_shift_px and color.ccm (all optional).
 void ParseMicrostepCorrection(const Fields& f, const Json& c, RotatingPlaneModel* m) {
   const std::string path = "laser.rotating.microstep_correction";
   m->microsteps_per_full_step = f.Integer(f.Get(c, "microsteps_per_full_step", path), path + ".microsteps_per_full_step", 2, 256);
@@ -138,6 +138,7 @@ Calibration ParseCalibration(const std::string& json_text, const std::string& so
       f.Fail("color.white_dn", "three values above color.black_dn");
     // Optional (files from before the color chart have none: the identity).
     if (color.contains("ccm")) {
+      if (version < 2) f.Fail("version", "2 for a file with color.ccm");
       cal.color.ccm = f.Matrix<3, 3>(color["ccm"], "color.ccm");
       if (const std::string problem = ValidateColorMatrix(cal.color.ccm); !problem.empty())
         f.Fail("color.ccm", problem);
@@ -177,9 +178,10 @@ std::string CalibrationToJson(const Calibration& cal) {
                {"camera", camera}, {"laser", laser}, {"color", color}};
   if (cal.laser.planes.empty() && !cal.laser.rotating) root.erase("laser");  // camera-only
   // Version 2 only when a field of it is there, so that older colorscans still read the rest
-  // (a version-1 reader would silently ignore the shift or the correction: it must refuse).
+  // (a version-1 reader would silently ignore the shift, the correction or the colour matrix: it
+  // must refuse).
   const bool corrected = cal.laser.rotating && cal.laser.rotating->microsteps_per_full_step > 0;
-  if (!cal.filter_shift_px.isZero() || corrected) root["version"] = 2;
+  if (!cal.filter_shift_px.isZero() || corrected || !cal.color.ccm.isIdentity(0)) root["version"] = 2;
   if (!cal.filter_shift_px.isZero()) root["filter_shift_px"] = {cal.filter_shift_px.x(), cal.filter_shift_px.y()};
   return root.dump(2) + "\n";
 }

@@ -158,8 +158,20 @@ TEST(ColorCorrection, TheCalibrationFileKeepsTheMatrixAndOldFilesReadAsIdentity)
   EXPECT_EQ(old_text.find("ccm"), std::string::npos);  // no chart measured: nothing written
   EXPECT_TRUE(ParseCalibration(old_text, "old.json").color.ccm.isIdentity(0));
   cal.color.ccm = KnownCamera().TrueMatrix();
-  const Calibration back = ParseCalibration(CalibrationToJson(cal), "new.json");
+  const std::string new_text = CalibrationToJson(cal);
+  const Calibration back = ParseCalibration(new_text, "new.json");
   EXPECT_LT((back.color.ccm - cal.color.ccm).cwiseAbs().maxCoeff(), 1e-12);
+  // A version-1 reader would ignore the matrix and scan wrong colours: the file says version 2,
+  // and a version-1 file with a matrix is refused naming the version.
+  nlohmann::json j = nlohmann::json::parse(new_text);
+  EXPECT_EQ(j["version"], 2);
+  j["version"] = 1;
+  try {
+    ParseCalibration(j.dump(), "cal.json");
+    FAIL() << "a version-1 file with color.ccm was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("version"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ColorCorrection, ABadMatrixInTheFileIsRefusedNamingTheField) {
