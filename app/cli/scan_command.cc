@@ -156,7 +156,7 @@ void AddScanCommand(CLI::App& app, Runner& run) {
   auto args = std::make_shared<ScanArguments>();
   CLI::App* scan = app.add_subcommand("scan", "Scan frames on a rig into a project folder");
   scan->add_option("--rig", args->rig,
-                   "sim, sim:ideal (either may end in :pebble or :dark-vase: another built-in object), or a rig "
+                   "sim, sim:ideal (either may end in :pebble, :dark-vase, :sphere-bar or :flat-plate: another built-in object), or a rig "
                    "file (.json); sim:faults=... injects faults")
       ->capture_default_str();
   scan->add_option("--object", args->object, "simulated rigs: a mesh (.ply/.obj) instead of the built-in object");

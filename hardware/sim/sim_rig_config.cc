@@ -168,7 +168,7 @@ SimRigConfig Parse(const std::string& text, const std::string& source, SimRigCon
     }
     if (s.contains("object")) {
       rig.object = f.String(s["object"], "scene.object");
-      if (!IsBuiltinObject(rig.object)) f.Fail("scene.object", "\"figurine\", \"pebble\" or \"dark-vase\"");
+      if (!IsBuiltinObject(rig.object)) f.Fail("scene.object", "\"figurine\", \"pebble\", \"dark-vase\", \"sphere-bar\" or \"flat-plate\"");
     }
   }
   if (root.contains("effects")) {
@@ -287,7 +287,7 @@ SimRigConfig SimRigByName(const std::string& name) {
     return rig;
   }
   throw core::InputError("unknown simulated rig '" + name +
-                         "' (expected sim, sim:ideal, either followed by :pebble or :dark-vase, or a rig JSON file)");
+                         "' (expected sim, sim:ideal, either followed by :pebble, :dark-vase, :sphere-bar or :flat-plate, or a rig JSON file)");
 }
 
 SimRigConfig ParseSimRig(const std::string& json_text, const std::string& source_name) {
