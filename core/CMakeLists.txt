@@ -61,6 +61,7 @@ colorscan_library(colorscan_core
   pipeline/frame_pipeline.cc
   registration/cloud_geometry.cc
   registration/features.cc
+  registration/color_agreement.cc
   registration/frame_registration.cc
   registration/global_alignment.cc
   registration/icp.cc

@@ -72,6 +72,9 @@ void AddMergeCommand(CLI::App& app, Runner& run) {
   merge->add_option("--min-overlap", args->options.registration.min_overlap,
                     "share of a frame that must overlap another for the pair to count, 0..1")
       ->check(CLI::Range(0.01, 1.0))->capture_default_str();
+  merge->add_option("--min-color-agreement", args->options.registration.min_edge_color_agreement,
+                    "share of a pair's overlapping points whose colors must agree for it to be an edge, 0..1")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   merge->add_flag("--allow-unregistered", args->options.allow_unregistered,
                   "leave out frames that do not register instead of failing (exit 1)");
   merge->add_flag("--quiet", args->quiet, "no progress bar");

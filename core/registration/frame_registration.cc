@@ -1,5 +1,6 @@
 #include "core/registration/frame_registration.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <mutex>
@@ -20,6 +21,7 @@ struct PreparedFrame {
   std::unique_ptr<IcpTarget> own_coarse;            // features and RANSAC, when no ICP level has their voxel
   const IcpTarget* coarse = nullptr;                // the cloud (with normals) and tree features use
   Features features;
+  double self_color_disagreement = 0;               // SelfColorDisagreement of the finest level
 };
 
 PointCloud WithNormals(const PointCloud& object, float voxel_mm, const FrameRegistrationOptions& o) {
@@ -42,21 +44,25 @@ void Prepare(const PointCloud& object, const FrameRegistrationOptions& o, Prepar
     p->coarse = p->own_coarse.get();
   }
   p->features = ComputeFeatures(p->coarse->cloud, o.features);
+  p->self_color_disagreement = SelfColorDisagreement(*p->targets.back());
 }
 
-// The share of the source's overlapping points (finest level, within that level's reach)
-// whose colors agree with their target partner's.
+// NeighbourhoodColorAgreement at the finest level, within that level's reach.
 double ColorAgreement(const PreparedFrame& source, const PreparedFrame& target, const Eigen::Isometry3d& target_from_source,
                       const FrameRegistrationOptions& o) {
-  const IcpTarget &s = *source.targets.back(), &t = *target.targets.back();
-  const float reach = o.icp.levels.back().max_distance_mm;
-  const double overlap = Overlap(s.cloud, t.tree, target_from_source, reach, 2);
-  return overlap > 0 ? ColorConsistentOverlap(s.cloud, t.cloud, t.tree, target_from_source, reach, 2) / overlap : 0.0;
+  return NeighbourhoodColorAgreement(*source.targets.back(), *target.targets.back(), target_from_source,
+                                     o.icp.levels.back().max_distance_mm, o.color_agreement_neighbours);
 }
 
-bool Acceptable(const IcpResult& r, double color_agreement, const FrameRegistrationOptions& o) {
+// The color agreement a pair of these frames needs (FrameRegistrationOptions).
+double ColorAgreementLimit(const PreparedFrame& source, const PreparedFrame& target, const FrameRegistrationOptions& o) {
+  const double own = std::max(source.self_color_disagreement, target.self_color_disagreement);
+  return 1.0 - std::max(1.0 - o.min_edge_color_agreement, o.color_disagreement_factor * own);
+}
+
+bool Acceptable(const IcpResult& r, double color_agreement, double color_agreement_limit, const FrameRegistrationOptions& o) {
   return r.fitness >= o.min_overlap && r.rms_mm <= o.max_edge_rms_mm && r.color_rms <= o.max_edge_color_rms &&
-         color_agreement >= o.min_edge_color_agreement;
+         color_agreement >= color_agreement_limit;
 }
 
 PoseGraphEdge EdgeOf(const PairReport& pair, const IcpResult& icp) {
@@ -94,7 +100,8 @@ void AddPredictedEdges(const std::vector<PreparedFrame>& prepared, const FrameRe
     std::lock_guard guard(lock);
     p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms, p.color_agreement = agreement;
     p.target_from_source = icp.target_from_source;
-    if (Acceptable(icp, agreement, o)) {
+    p.color_agreement_limit = ColorAgreementLimit(prepared[p.j], prepared[p.i], o);
+    if (Acceptable(icp, agreement, p.color_agreement_limit, o)) {
       p.accepted = true;
       edges->push_back(EdgeOf(p, icp));
       icp_of_edge->push_back(icp);
@@ -119,6 +126,8 @@ std::string FrameRegistrationOptions::Validate() const {
   if (!(min_overlap > 0 && min_overlap <= 1)) return "min_overlap must be in (0, 1]";
   if (!(max_edge_rms_mm > 0)) return "max_edge_rms_mm must be positive";
   if (!(min_edge_color_agreement >= 0 && min_edge_color_agreement <= 1)) return "min_edge_color_agreement must be in [0, 1]";
+  if (!(color_disagreement_factor >= 0)) return "color_disagreement_factor must not be negative";
+  if (color_agreement_neighbours < 1 || color_agreement_neighbours > 64) return "color_agreement_neighbours must be in [1, 64]";
   if (normal_neighbours < 5) return "normal_neighbours must be at least 5";
   return {};
 }
@@ -185,7 +194,8 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     std::lock_guard guard(lock);
     p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms, p.color_agreement = agreement;
     p.target_from_source = icp.target_from_source;
-    if (worth && Acceptable(icp, agreement, o)) {
+    p.color_agreement_limit = ColorAgreementLimit(source, target, o);
+    if (worth && Acceptable(icp, agreement, p.color_agreement_limit, o)) {
       p.accepted = true;
       edges.push_back(EdgeOf(p, icp));
       icp_of_edge.push_back(icp);

@@ -12,6 +12,7 @@
 
 #include "core/common/progress.h"
 #include "core/geometry/point_cloud.h"
+#include "core/registration/color_agreement.h"
 #include "core/registration/features.h"
 #include "core/registration/global_alignment.h"
 #include "core/registration/icp.h"
@@ -32,10 +33,17 @@ struct FrameRegistrationOptions {
   // full density, under 0.05 mm with every third laser step; docs/merging.md) ...
   double max_edge_rms_mm = 0.06;
   double max_edge_color_rms = 0.12;    // ... a luminance RMS below this (0..1) ...
-  // ... and at least this share of its overlapping points agreeing in color (ColorsAgree), else
-  // it is no edge: a half turn of a nearly symmetric object fits the geometry as well as the
-  // right pose, but puts paint on other paint.
-  double min_edge_color_agreement = 0.95;
+  // ... and at least this share of its overlapping points agreeing in color with one of their
+  // nearest partners (NeighbourhoodColorAgreement), else it is no edge: a half turn of a nearly
+  // symmetric object fits the geometry as well as the right pose, but puts paint on other paint.
+  // Measured against the truth (docs/merging.md): right pairs 0.9965 and more, pebble half
+  // turns 0.991 and less.
+  double min_edge_color_agreement = 0.994;
+  int color_agreement_neighbours = 8;
+  // ... relaxed where the frames' own colors change from point to point (sparse points, busy
+  // paint): a pair needs 1 - max(1 - min_edge_color_agreement, this x the larger of the two
+  // frames' SelfColorDisagreement).
+  double color_disagreement_factor = 3.0;
   PoseGraphOptions graph;
   int normal_neighbours = 16;
   std::optional<Eigen::Vector3f> viewpoint_mm;  // the camera centre in the frames' frame, to orient normals
@@ -46,7 +54,8 @@ struct PairReport {
   int i = 0, j = 0;                    // target, source
   int matches = 0, inliers = 0;
   double fitness = 0, rms_mm = 0, color_rms = 0;
-  double color_agreement = 1;          // share of the overlapping points whose colors agree (1 without colors)
+  double color_agreement = 1;          // NeighbourhoodColorAgreement (1 without colors)
+  double color_agreement_limit = 0;    // what this pair needed (min_edge_color_agreement, relaxed)
   bool accepted = false, kept = false;
   Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();  // the ICP result
 };
