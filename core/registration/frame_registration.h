@@ -43,7 +43,7 @@ struct FrameRegistrationOptions {
   // ... relaxed where the frames' own colors change from point to point (sparse points, busy
   // paint): a pair needs 1 - max(1 - min_edge_color_agreement, this x the larger of the two
   // frames' SelfColorDisagreement).
-  double color_disagreement_factor = 3.0;
+  double color_disagreement_factor = 1.0;
   PoseGraphOptions graph;
   int normal_neighbours = 16;
   std::optional<Eigen::Vector3f> viewpoint_mm;  // the camera centre in the frames' frame, to orient normals
