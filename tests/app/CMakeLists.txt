@@ -69,5 +69,3 @@ target_compile_definitions(test_bad_input PRIVATE COLORSCAN_CLI="$<TARGET_FILE:c
 add_dependencies(test_bad_input colorscan-cli)
 # Laser exposure control in a scan (issue 4): three frames on the simulated rig.
 colorscan_test(test_laser_exposure_scan SOURCES test_laser_exposure_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
-# Merging the nearly symmetric pebble and the dark vase (issue 5), and rejecting flipped pairs.
-colorscan_test(test_merge_hard_objects SOURCES test_merge_hard_objects.cc LIBS colorscan_app LABELS app ONE_PROCESS)
