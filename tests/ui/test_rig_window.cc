@@ -2,6 +2,8 @@
 // grows live and is drawn; the project is written; the laser is off after), pause and cancel,
 // a scan that is refused, the laser alignment mode, and the live camera view. Run under Xvfb.
 
+#include <algorithm>
+
 #include <QAction>
 #include <QApplication>
 #include <QDir>
@@ -94,16 +96,35 @@ TEST_F(RigWindowTest, ScansAFrameWatchesTheCloudGrowAndDrawsIt) {
   EXPECT_FALSE(state_.laser_on);  // laser safety: off once the scan is over
   SaveWindowShot(*window_, "gui_scan");
 
-  // Measure on the scanned frame: two clicks in the middle of the view, 30 px apart, pick
-  // two points of the object a few mm apart.
+  // Measure on the scanned frame: a click near the middle of the view, then one 30 px or more
+  // to the right, pick two points of the object a few mm apart. At this step stride the laser
+  // lines lie a few pixels apart on screen and a click between two lines picks nothing, so each
+  // click moves on to the right until it lands on a line.
   window_->findChild<QAction*>("measure_action")->setChecked(true);
   const QPointF centre(window_->viewport()->width() / 2.0, window_->viewport()->height() / 2.0);
-  QTest::mouseClick(window_->viewport(), Qt::LeftButton, Qt::NoModifier, centre.toPoint());
-  QTest::mouseClick(window_->viewport(), Qt::LeftButton, Qt::NoModifier, (centre + QPointF(30, 0)).toPoint());
+  double dx = 0;  // where the last click was, right of the centre
+  const auto click_until_picks = [&](std::size_t picks) {
+    for (const double end = dx + 30; dx <= end; dx += 3) {
+      QTest::mouseClick(window_->viewport(), Qt::LeftButton, Qt::NoModifier, (centre + QPointF(dx, 0)).toPoint());
+      if (window_->measure_tool()->picks_mm().size() == picks) return;
+    }
+  };
+  click_until_picks(1);
+  ASSERT_EQ(window_->measure_tool()->picks_mm().size(), 1u);
+  dx += 30;
+  click_until_picks(2);
   ASSERT_EQ(window_->measure_tool()->picks_mm().size(), 2u);
   ASSERT_TRUE(window_->measure_tool()->distance_mm().has_value());
+  // The picks are points of the scanned cloud (the first may be on the support, the second on
+  // the object: the view looks down on both), and the distance shown is theirs.
+  const auto& picks = window_->measure_tool()->picks_mm();
+  for (const Eigen::Vector3f& pick : picks) {
+    const auto& points = window_->cloud_view().cloud().positions_mm;
+    EXPECT_TRUE(std::any_of(points.begin(), points.end(), [&](const Eigen::Vector3f& p) { return p == pick; }))
+        << pick.transpose();
+  }
   EXPECT_GT(*window_->measure_tool()->distance_mm(), 0.5);
-  EXPECT_LT(*window_->measure_tool()->distance_mm(), 60.0);
+  EXPECT_NEAR(*window_->measure_tool()->distance_mm(), (picks[1] - picks[0]).cast<double>().norm(), 1e-4);
   EXPECT_TRUE(window_->statusBar()->currentMessage().startsWith("Distance"));
   WaitFor([this] { return window_->viewport()->progressive_complete(); }, 10000);
   SaveWindowShot(*window_, "gui_measure");
