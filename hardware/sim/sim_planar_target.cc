@@ -22,13 +22,8 @@ bool OnBoard(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, Eigen::V
 }  // namespace
 
 PlanarTargetRenderer::PlanarTargetRenderer(const SimRigConfig& rig, const core::Calibration& truth)
-    : rig_(rig), truth_(truth), width_(rig.camera.width_px), height_(rig.camera.height_px) {
-  rays_in_camera_.resize(std::size_t(width_) * height_);
-#pragma omp parallel for schedule(static)
-  for (int v = 0; v < height_; ++v)
-    for (int u = 0; u < width_; ++u)
-      rays_in_camera_[std::size_t(v) * width_ + u] = core::PixelRay(truth_.camera, {double(u), double(v)});
-}
+    : rig_(rig), truth_(truth), width_(rig.camera.width_px), height_(rig.camera.height_px),
+      rays_in_camera_(PixelRayGrid(truth.camera)) {}
 
 core::PixelFormat PlanarTargetRenderer::format() const {
   return rig_.camera.bayer ? core::PixelFormat::kBayerRG8 : core::PixelFormat::kMono8;

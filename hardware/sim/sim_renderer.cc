@@ -195,6 +195,15 @@ Eigen::Vector3f SimRenderer::AmbientAlbedo(double u, double v) const {
   return (1 - fv) * ((1 - fu) * at(u0, v0) + fu * at(u0 + 1, v0)) + fv * ((1 - fu) * at(u0, v0 + 1) + fu * at(u0 + 1, v0 + 1));
 }
 
+std::vector<Eigen::Vector3d> PixelRayGrid(const core::CameraIntrinsics& camera, const Eigen::Vector2d& shift_px) {
+  const int width = camera.width_px, height = camera.height_px;
+  std::vector<Eigen::Vector3d> rays(std::size_t(width) * height);
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) rays[std::size_t(v) * width + u] = core::PixelRay(camera, Eigen::Vector2d(u, v) - shift_px);
+  return rays;
+}
+
 SensorNoise::SensorNoise(int table_bits, std::uint64_t seed) {
   std::mt19937_64 generator(seed);
   std::normal_distribution<float> normal(0.f, 1.f);

@@ -33,6 +33,12 @@ class SensorNoise {
   std::vector<float> table_;  // standard normal samples
 };
 
+// The ray (x, y, 1) of every pixel centre of the camera, row by row; with `shift_px` the rays
+// pixel (u, v) sees through the closed filter's glass, those of (u, v) - shift (sim_rig_config.h).
+// Shared by the calibration targets' renderers.
+std::vector<Eigen::Vector3d> PixelRayGrid(const core::CameraIntrinsics& camera,
+                                          const Eigen::Vector2d& shift_px = Eigen::Vector2d::Zero());
+
 struct Lighting {
   bool laser_on = false;
   int laser_step = 0;

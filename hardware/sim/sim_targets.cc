@@ -28,20 +28,10 @@ bool HitPlane(const core::TwoPlaneTarget& t, const Eigen::Vector3d& origin, cons
 }  // namespace
 
 TargetRenderer::TargetRenderer(const SimRigConfig& rig, const core::Calibration& truth)
-    : rig_(rig), truth_(truth), width_(rig.camera.width_px), height_(rig.camera.height_px) {
-  rays_in_camera_.resize(std::size_t(width_) * height_);
-#pragma omp parallel for schedule(static)
-  for (int v = 0; v < height_; ++v)
-    for (int u = 0; u < width_; ++u)
-      rays_in_camera_[std::size_t(v) * width_ + u] = core::PixelRay(truth_.camera, {double(u), double(v)});
+    : rig_(rig), truth_(truth), width_(rig.camera.width_px), height_(rig.camera.height_px),
+      rays_in_camera_(PixelRayGrid(truth.camera)) {
   // Through the closed filter pixel (u, v) sees the ray of (u, v) - shift (sim_rig_config.h).
-  const Eigen::Vector2d shift = truth_.filter_shift_px;
-  if (shift.isZero()) return;
-  shifted_rays_in_camera_.resize(rays_in_camera_.size());
-#pragma omp parallel for schedule(static)
-  for (int v = 0; v < height_; ++v)
-    for (int u = 0; u < width_; ++u)
-      shifted_rays_in_camera_[std::size_t(v) * width_ + u] = core::PixelRay(truth_.camera, Eigen::Vector2d(u, v) - shift);
+  if (!truth_.filter_shift_px.isZero()) shifted_rays_in_camera_ = PixelRayGrid(truth_.camera, truth_.filter_shift_px);
 }
 
 int TargetRenderer::Channel(int u, int v) const {
