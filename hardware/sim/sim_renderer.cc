@@ -98,6 +98,8 @@ void SimRenderer::PrepareView(const RayScene& scene) {
     }
   }
   BucketPixelsBySteps();
+  ambient_open_ = AmbientSites(Eigen::Vector2d::Zero());
+  ambient_closed_ = truth_.filter_shift_px.isZero() ? ambient_open_ : AmbientSites(truth_.filter_shift_px);
   speckle_.clear();
   if (rig_.speckle) {
     std::vector<char> lit(view_.size());
@@ -136,24 +138,17 @@ void SimRenderer::BucketPixelsBySteps() {
 }
 
 std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
-  const auto& cam = rig_.camera;
   const double ambient_t = lighting.filter_closed ? rig_.filter.ambient_transmission : 1.0;
   const double laser_t = lighting.filter_closed ? rig_.filter.laser_transmission : 1.0;
-  std::vector<float> signal(std::size_t(width_) * height_);
-  const Eigen::Matrix3f camera_from_scene = CameraFromScene(cam).cast<float>();
+  std::vector<float> signal = lighting.filter_closed ? ambient_closed_ : ambient_open_;
+  const float ambient_scale = float(ambient_t * lighting.exposure_scale);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < signal.size(); ++i) signal[i] *= ambient_scale;
   // The closed filter's glass shifts the image (sim_rig_config.h): pixel (u, v) then sees what
   // the open camera sees at (u, v) - shift; split into whole pixels and a remainder.
   const Eigen::Vector2d shift = lighting.filter_closed ? truth_.filter_shift_px : Eigen::Vector2d::Zero();
   const int whole_u = int(std::lround(shift.x())), whole_v = int(std::lround(shift.y()));
   const Eigen::Vector2d part = shift - Eigen::Vector2d(whole_u, whole_v);
-  // Uniform diffuse light: the radiance is the albedo times a constant, whatever the normal.
-#pragma omp parallel for schedule(static)
-  for (int v = 0; v < height_; ++v)
-    for (int u = 0; u < width_; ++u) {
-      const std::size_t i = std::size_t(v) * width_ + u;
-      const Eigen::Vector3f rgb = camera_from_scene * AmbientAlbedo(u - shift.x(), v - shift.y());
-      signal[i] = float(ambient_t * lighting.exposure_scale) * SiteValue(rgb, Channel(u, v));
-    }
   const int index = lighting.laser_step - rig_.stepper.first_step;
   if (!lighting.laser_on || index < 0 || index >= int(pixels_of_step_.size())) return signal;
 
@@ -179,6 +174,19 @@ std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
     signal[std::size_t(v) * width_ + u] += float(peak * profile * p.laser_gain * p.albedo[0] * site_response) * speckle;
   }
   return signal;
+}
+
+std::vector<float> SimRenderer::AmbientSites(const Eigen::Vector2d& shift_px) const {
+  std::vector<float> sites(std::size_t(width_) * height_);
+  const Eigen::Matrix3f camera_from_scene = CameraFromScene(rig_.camera).cast<float>();
+  // Uniform diffuse light: the radiance is the albedo times a constant, whatever the normal.
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < height_; ++v)
+    for (int u = 0; u < width_; ++u) {
+      const Eigen::Vector3f rgb = camera_from_scene * AmbientAlbedo(u - shift_px.x(), v - shift_px.y());
+      sites[std::size_t(v) * width_ + u] = SiteValue(rgb, Channel(u, v));
+    }
+  return sites;
 }
 
 Eigen::Vector3f SimRenderer::AmbientAlbedo(double u, double v) const {

@@ -78,6 +78,9 @@ class SimRenderer {
   float SiteValue(const Eigen::Vector3f& rgb, int channel) const;
   // The albedo (background where no surface) seen at image position (u, v), bilinear.
   Eigen::Vector3f AmbientAlbedo(double u, double v) const;
+  // Every site's value under the ambient light at unit exposure and transmission, seen through
+  // an image shift of `shift_px`.
+  std::vector<float> AmbientSites(const Eigen::Vector2d& shift_px) const;
   void BucketPixelsBySteps();
 
   SimRigConfig rig_;
@@ -86,6 +89,9 @@ class SimRenderer {
   int width_, height_;
   std::vector<PixelView> view_;
   std::vector<std::vector<std::int32_t>> pixels_of_step_;  // pixels each sweep step can light
+  // AmbientSites of the view with the filter open and closed, made once per view: every laser
+  // picture scales them instead of shading each pixel again.
+  std::vector<float> ambient_open_, ambient_closed_;
   SensorNoise sensor_{22, 12345};
   std::vector<float> speckle_;       // per pixel, mean 1 (speckle.h); empty when off
   std::uint64_t views_prepared_ = 0;  // a new pose draws a new speckle pattern
