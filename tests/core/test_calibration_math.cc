@@ -13,6 +13,7 @@
 #include "core/calibration/rotating_plane_fit.h"
 #include "core/calibration/two_plane_target.h"
 #include "core/common/errors.h"
+#include "tests/core/rotating_model_fixture.h"
 
 namespace colorscan::core {
 namespace {
@@ -135,12 +136,7 @@ TEST(PlaneFit, TotalLeastSquaresFindsTheExactPlane) {
 // Lines of points on the planes of a known rotating model, one line per step (as on the
 // target's planes), and a full plane's worth on a few crossing steps.
 TEST(RotatingPlane, FittedOverAllStepsFromAGuessOfAFewPlanes) {
-  RotatingPlaneModel truth;
-  truth.axis_point_mm = {170, 450, 220};
-  truth.axis_dir = Eigen::Vector3d(-0.3, -0.3, 0.9).normalized();
-  const Eigen::Vector3d n0 = truth.axis_dir.cross(Eigen::Vector3d(-0.3, -0.95, 0)).normalized();
-  truth.plane_at_zero << n0, -n0.dot(truth.axis_point_mm);
-  truth.step_deg = 0.05625;
+  const RotatingPlaneModel truth = testing_support::MakeRotatingModel();
   std::vector<StepPoints> steps;
   std::vector<int> crossing;
   std::vector<Eigen::Vector4d> planes;
@@ -148,11 +144,10 @@ TEST(RotatingPlane, FittedOverAllStepsFromAGuessOfAFewPlanes) {
   std::normal_distribution<double> noise(0, 0.005);
   for (int k = 0; k < 390; k += 10) {
     const Eigen::Vector4d plane = truth.PlaneAtStep(k);
-    const Eigen::Vector3d along = plane.head<3>().cross(truth.axis_dir).normalized();
     StepPoints s;
     s.step = k;
     for (int i = 0; i < 60; ++i) {
-      const Eigen::Vector3d p = truth.axis_point_mm + (350 + i) * along + (i - 30) * truth.axis_dir;
+      const Eigen::Vector3d p = testing_support::PointOnStepPlane(truth, k, 350 + i, i - 30);
       s.points_mm.push_back(p + noise(random) * plane.head<3>());  // p lies on the plane
     }
     steps.push_back(s);
@@ -177,17 +172,10 @@ TEST(RotatingPlane, FittedOverAllStepsFromAGuessOfAFewPlanes) {
 // One line per placement on the planes of a known rotating model: two placements whose lines
 // lie 30 mm apart fix each step's plane; lines of two placements that are the same line do not.
 TEST(LaserPlanes, LinesOfTwoPlacementsFixAStepsPlaneWhereOneLineCannot) {
-  RotatingPlaneModel truth;
-  truth.axis_point_mm = {170, 450, 220};
-  truth.axis_dir = Eigen::Vector3d(-0.3, -0.3, 0.9).normalized();
-  const Eigen::Vector3d n0 = truth.axis_dir.cross(Eigen::Vector3d(-0.3, -0.95, 0)).normalized();
-  truth.plane_at_zero << n0, -n0.dot(truth.axis_point_mm);
-  truth.step_deg = 0.05625;
+  const RotatingPlaneModel truth = testing_support::MakeRotatingModel();
   const auto line = [&](int step, double from_axis_mm) {
-    const Eigen::Vector4d plane = truth.PlaneAtStep(step);
-    const Eigen::Vector3d along = plane.head<3>().cross(truth.axis_dir).normalized();
     std::vector<Eigen::Vector3d> points;
-    for (int i = 0; i < 60; ++i) points.push_back(truth.axis_point_mm + from_axis_mm * along + (i - 30) * truth.axis_dir);
+    for (int i = 0; i < 60; ++i) points.push_back(testing_support::PointOnStepPlane(truth, step, from_axis_mm, i - 30));
     return points;
   };
   std::vector<TargetLaserPoints> sweep;

@@ -5,17 +5,13 @@
 #include <random>
 
 #include "core/calibration/rotating_plane_fit.h"
+#include "tests/core/rotating_model_fixture.h"
 
 namespace colorscan::core {
 namespace {
 
 RotatingPlaneModel SweepWithMicrostepError() {
-  RotatingPlaneModel m;
-  m.axis_point_mm = {170, 450, 220};
-  m.axis_dir = Eigen::Vector3d(-0.3, -0.3, 0.9).normalized();
-  const Eigen::Vector3d n0 = m.axis_dir.cross(Eigen::Vector3d(-0.3, -0.95, 0)).normalized();
-  m.plane_at_zero << n0, -n0.dot(m.axis_point_mm);
-  m.step_deg = 0.05625;
+  RotatingPlaneModel m = testing_support::MakeRotatingModel();
   m.microsteps_per_full_step = 16;
   m.microstep_terms_deg = {0.006, -0.004, 0.002, 0.001, 0.012, 0.011, -0.005, 0.003};
   return m;
@@ -39,13 +35,12 @@ TEST(MicrostepModel, FitRecoversTheTermsFromEveryStepsLine) {
   std::normal_distribution<double> noise(0, 0.005);
   for (int k = 0; k < 390; ++k) {
     const Eigen::Vector4d plane = truth.PlaneAtStep(k);
-    const Eigen::Vector3d along = plane.head<3>().cross(truth.axis_dir).normalized();
     StepPoints s;
     s.step = k;
     // Two lines per step, as on two target placements: at 300 and 500 mm from the axis.
     for (int i = 0; i < 20; ++i)
       for (double r : {300.0, 500.0})
-        s.points_mm.push_back(truth.axis_point_mm + (r + i * 0.4) * along + 2.0 * (i - 10) * truth.axis_dir +
+        s.points_mm.push_back(testing_support::PointOnStepPlane(truth, k, r + i * 0.4, 2.0 * (i - 10)) +
                               noise(random) * plane.head<3>());
     steps.push_back(s);
   }
