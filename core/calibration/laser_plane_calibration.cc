@@ -11,6 +11,7 @@
 
 #include "core/camera/camera_model.h"
 #include "core/common/errors.h"
+#include "core/geometry/evenly_spaced.h"
 
 namespace colorscan::core {
 namespace {
@@ -22,14 +23,6 @@ double Extent(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d low = points[0], high = points[0];
   for (const auto& p : points) low = low.cwiseMin(p), high = high.cwiseMax(p);
   return (high - low).norm();
-}
-
-std::vector<Eigen::Vector3d> Thinned(const std::vector<Eigen::Vector3d>& points, std::size_t at_most) {
-  if (points.size() <= at_most) return points;
-  std::vector<Eigen::Vector3d> kept;
-  const double stride = double(points.size()) / at_most;
-  for (std::size_t k = 0; k < at_most; ++k) kept.push_back(points[std::size_t(k * stride)]);
-  return kept;
 }
 
 // Whether a point of plane A (across = x) or B (across = y) lies on or near a pit.
@@ -119,8 +112,8 @@ std::vector<StepPoints> SweepPoints(const std::vector<TargetLaserPoints>& steps,
     if (std::find(leave_out.begin(), leave_out.end(), s.step) != leave_out.end()) continue;
     StepPoints p;
     p.step = s.step;
-    p.points_mm = Thinned(s.on_a_mm, kMaxPointsPerStep / 2);
-    const auto b = Thinned(s.on_b_mm, kMaxPointsPerStep / 2);
+    p.points_mm = EvenlySpaced(s.on_a_mm, kMaxPointsPerStep / 2);
+    const auto b = EvenlySpaced(s.on_b_mm, kMaxPointsPerStep / 2);
     p.points_mm.insert(p.points_mm.end(), b.begin(), b.end());
     if (!p.points_mm.empty()) out.push_back(std::move(p));
   }

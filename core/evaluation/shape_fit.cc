@@ -4,6 +4,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/geometry/evenly_spaced.h"
+
 namespace colorscan::core {
 namespace {
 
@@ -21,14 +23,6 @@ std::optional<Sphere> SphereThrough(const Eigen::Vector3d* p[4]) {
   const double r2 = x(3) + x.head<3>().squaredNorm();
   if (!(r2 > 0)) return std::nullopt;
   return Sphere{x.head<3>(), std::sqrt(r2)};
-}
-
-std::vector<Eigen::Vector3d> Subsample(const std::vector<Eigen::Vector3d>& points, std::size_t max_points) {
-  if (points.size() <= max_points) return points;
-  std::vector<Eigen::Vector3d> kept;
-  const double stride = double(points.size()) / max_points;
-  for (std::size_t i = 0; i < max_points; ++i) kept.push_back(points[std::size_t(i * stride)]);
-  return kept;
 }
 
 template <typename Distance>
@@ -65,7 +59,7 @@ Sphere FitSphereLeastSquares(const std::vector<Eigen::Vector3d>& points, const S
 
 std::optional<Sphere> FindSphereRansac(const std::vector<Eigen::Vector3d>& all_points, double min_radius_mm,
                                        double max_radius_mm, const RansacOptions& options) {
-  const std::vector<Eigen::Vector3d> points = Subsample(all_points, options.max_points);
+  const std::vector<Eigen::Vector3d> points = EvenlySpaced(all_points, options.max_points);
   if (points.size() < 4) return std::nullopt;
   std::mt19937 random(options.seed);
   std::uniform_int_distribution<std::size_t> any(0, points.size() - 1);
@@ -93,7 +87,7 @@ std::optional<Sphere> FindSphereRansac(const std::vector<Eigen::Vector3d>& all_p
 
 std::optional<Eigen::Vector4d> FindPlaneRansac(const std::vector<Eigen::Vector3d>& all_points,
                                                const RansacOptions& options) {
-  const std::vector<Eigen::Vector3d> points = Subsample(all_points, options.max_points);
+  const std::vector<Eigen::Vector3d> points = EvenlySpaced(all_points, options.max_points);
   if (points.size() < 3) return std::nullopt;
   std::mt19937 random(options.seed);
   std::uniform_int_distribution<std::size_t> any(0, points.size() - 1);

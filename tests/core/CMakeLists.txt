@@ -19,6 +19,7 @@ colorscan_test(test_core
     test_bad_model_files.cc
     test_atomic_writer.cc
     test_model_frame.cc
+    test_evenly_spaced.cc
   LIBS colorscan_core
   LABELS core)
 # Inputs the fuzzers found (tests/core/fuzz_regressions/) are replayed by test_bad_model_files.
