@@ -33,6 +33,7 @@ Rig MakeSimRig(sim::SimRigConfig config, const RigOptions& options, const sim::S
   rig.laser_stepper = std::move(stepper);
   rig.positioner = std::make_unique<sim::SimPositioner>(world);
   rig.sweep = {world->rig().stepper.first_step, world->rig().stepper.step_count};
+  rig.watchdog_timeout = std::chrono::milliseconds(spec.watchdog_ms.value_or(world->rig().watchdog_ms));
   // A simulated camera that vanished answers again unless a fault keeps it away.
   rig.reopen_camera = [world, faults]() -> std::unique_ptr<Camera> {
     faults->BeforeReopenCamera();

@@ -55,6 +55,15 @@ std::vector<SimFault> ParseFaultList(const std::string& list, const std::string&
   return faults;
 }
 
+int ParseWatchdogMs(const std::string& value, const std::string& spec) {
+  static const std::regex digits(R"(\d{1,6})");
+  const int ms = std::regex_match(value, digits) ? std::stoi(value) : -1;
+  if (ms < 100 || ms > 600000)
+    throw core::InputError("--rig " + spec + ": watchdog_ms='" + value +
+                           "': expected whole milliseconds from 100 to 600000");
+  return ms;
+}
+
 bool IsLaserPicture(const SimWorld& world) { return world.filter_closed(); }
 
 }  // namespace
@@ -83,10 +92,12 @@ SimRigSpec ParseSimRigSpec(const std::string& spec) {
       parsed.base += ":" + option;  // another built-in object: part of the rig, kept on resume
     } else if (option.rfind("faults=", 0) == 0) {
       for (const SimFault& f : ParseFaultList(option.substr(7), spec)) parsed.faults.push_back(f);
+    } else if (option.rfind("watchdog_ms=", 0) == 0) {
+      parsed.watchdog_ms = ParseWatchdogMs(option.substr(12), spec);
     } else {
       throw core::InputError("--rig " + spec + ": unknown option '" + option +
                              "' (expected a built-in object (pebble, dark-vase), faults=KIND@FRAME[/STEP][xCOUNT],... "
-                             "or laser_log=PATH)");
+                             "watchdog_ms=N or laser_log=PATH)");
     }
     rest = rest.substr(std::min(rest.size(), colon + 1));
   }

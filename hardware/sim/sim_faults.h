@@ -16,9 +16,12 @@
 //   pipeline_error  the camera hands over a picture of the wrong size: the frame pipeline throws
 // Also sim:laser_log=PATH: every switch of the laser appended to PATH as "on" or "off" lines
 // (the GUI's signal test reads it from outside the process).
+// And sim:watchdog_ms=N (100 to 600000): the laser watchdog's timeout instead of the rig's
+// safety.watchdog_ms, for runs under a sanitizer (docs/reliability.md, "Sanitizers").
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +45,7 @@ struct SimRigSpec {
   std::string base;  // sim or sim:ideal, with its object if not the figurine (sim:pebble)
   std::vector<SimFault> faults;
   std::string laser_log;
+  std::optional<int> watchdog_ms;  // else the rig's safety.watchdog_ms
 };
 
 // Throws core::InputError naming the bad part of the spec.

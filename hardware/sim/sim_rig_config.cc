@@ -145,11 +145,18 @@ void ParseFilter(const JsonFields& f, const Json& s, SimFilterConfig& fi) {
   ReadNumber(f, s, "filter", "ambient_transmission", fi.ambient_transmission, 0, 1);
 }
 
+// The same field, name and range as a real rig file's (rig_config.cc).
+void ParseSafety(const JsonFields& f, const Json& s, SimRigConfig& rig) {
+  CheckKnownKeys(f, s, "safety", {"watchdog_ms", "comment"});
+  ReadInteger(f, s, "safety", "watchdog_ms", rig.watchdog_ms, 100, 600000);
+}
+
 SimRigConfig Parse(const std::string& text, const std::string& source, SimRigConfig rig) {
   const JsonFields f(source);
   const Json root = f.Parse(text);
   CheckKnownKeys(f, root, "(top level)",
-                 {"format", "version", "name", "comment", "camera", "laser", "stepper", "filter", "scene", "effects"});
+                 {"format", "version", "name", "comment", "camera", "laser", "stepper", "filter", "scene", "effects",
+                  "safety"});
   if (f.String(f.Get(root, "format", ""), "format") != "colorscan-rig") f.Fail("format", "\"colorscan-rig\"");
   if (f.Integer(f.Get(root, "version", ""), "version", 0, 1000) != 1) f.Fail("version", "1");
   if (root.contains("name")) rig.name = f.String(root["name"], "name");
@@ -178,6 +185,7 @@ SimRigConfig Parse(const std::string& text, const std::string& source, SimRigCon
     if (e.contains("microstep_error")) rig.microstep_error = f.Bool(e["microstep_error"], "effects.microstep_error");
     if (e.contains("filter_shift")) rig.filter_shift = f.Bool(e["filter_shift"], "effects.filter_shift");
   }
+  if (root.contains("safety")) ParseSafety(f, root["safety"], rig);
   return rig;
 }
 

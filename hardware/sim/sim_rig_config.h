@@ -89,6 +89,11 @@ struct SimRigConfig {
   bool support = true;               // the plinth the object rests on
   std::string object = "figurine";   // the built-in object scanned (builtin_objects.h), unless a mesh is given
   bool speckle = false, microstep_error = false, filter_shift = false;  // effects (ARCHITECTURE.md)
+  // safety.watchdog_ms: how long the scan's thread may go without kicking the laser watchdog
+  // while the laser is on (hw::Rig::watchdog_timeout). The default is the safety default; a
+  // run under a sanitizer, whose laser pictures render 5-15x slower, lengthens it in its rig
+  // file or with --rig sim:watchdog_ms=N (sim_faults.h).
+  int watchdog_ms = 2000;
 
   // The exact calibration of this rig (camera, every laser plane of the sweep, color response).
   core::Calibration TrueCalibration() const;

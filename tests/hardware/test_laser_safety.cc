@@ -317,6 +317,37 @@ TEST_F(LaserSafety, TheWatchdogTurnsTheLaserOffWhenTheControllingThreadStalls) {
   EXPECT_FALSE(rig_.laser->IsOn());
 }
 
+// The timeout a sanitizer run lengthens (sim:watchdog_ms=N, or safety.watchdog_ms in the rig
+// file) is the one the scan's watchdog keeps: with the laser on and the thread stuck, the laser
+// goes off no sooner than that long after the last kick, and the message names it. Waits for the
+// event; only its lower bound is a time.
+TEST_F(LaserSafety, TheWatchdogTripsNoSoonerThanTheTimeoutTheSimulatedRigWasOpenedWith) {
+  constexpr auto kTimeout = 1500ms;
+  rig_.watchdog_timeout = OpenRig("sim:ideal:watchdog_ms=1500").watchdog_timeout;
+  ASSERT_EQ(rig_.watchdog_timeout, kTimeout);
+  std::chrono::steady_clock::duration off_after{};
+  bool laser_off_in_stall = false;
+  camera_->fault = [&](int grab) {
+    if (grab != 4) return;
+    // The scan kicked the watchdog just before this grab, with the laser already on.
+    ASSERT_TRUE(rig_.laser->IsOn());
+    const auto start = std::chrono::steady_clock::now();
+    laser_off_in_stall = WaitUntilOff(*rig_.laser, 30s);
+    off_after = std::chrono::steady_clock::now() - start;
+  };
+  core::SilentProgress progress;
+  bool cancelled = false;
+  try {
+    Scan(progress, &cancelled);
+    FAIL() << "the frame completed after the watchdog tripped";
+  } catch (const core::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("stalled for more than 1500 ms"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(laser_off_in_stall);
+  EXPECT_GE(off_after, kTimeout - 20ms);  // the kick came a little before `start`
+  EXPECT_FALSE(rig_.laser->IsOn());
+}
+
 TEST_F(LaserSafety, AnInterlockThatOpensDuringAPictureTurnsTheLaserOff) {
   rig_.watchdog_timeout = 1000ms;  // the interlock, not the stall, must be what trips
   std::atomic<bool> closed{true};

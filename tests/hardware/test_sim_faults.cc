@@ -51,6 +51,20 @@ TEST(SimFaultSpec, RefusesWhatItDoesNotKnowNamingIt) {
   EXPECT_NE(MessageOf("sim:turbo").find("unknown option 'turbo'"), std::string::npos);
   EXPECT_NE(MessageOf("simulated").find("unknown simulated rig 'simulated'"), std::string::npos);
   EXPECT_NE(MessageOf("sim:laser_log=").find("laser_log= needs a file path"), std::string::npos);
+  for (const char* bad : {"", "99", "600001", "2s", "-5", "1e4", "99999999999"})
+    EXPECT_NE(MessageOf(std::string("sim:watchdog_ms=") + bad)
+                  .find(std::string("watchdog_ms='") + bad + "': expected whole milliseconds from 100 to 600000"),
+              std::string::npos)
+        << bad;
+}
+
+TEST(SimFaultSpec, TheWatchdogTimeoutIsAOneOffOptionBesideTheFaults) {
+  const SimRigSpec s = ParseSimRigSpec("sim:watchdog_ms=60000:faults=gpio_error@0:laser_log=/tmp/l");
+  EXPECT_EQ(s.watchdog_ms, 60000);
+  EXPECT_EQ(s.faults.size(), 1u);
+  EXPECT_EQ(s.laser_log, "/tmp/l");
+  EXPECT_FALSE(ParseSimRigSpec("sim").watchdog_ms.has_value());  // then the rig's safety.watchdog_ms
+  EXPECT_EQ(PersistentRigSpec("sim:pebble:watchdog_ms=60000"), "sim:pebble");
 }
 
 TEST(SimFaultSpec, AProjectRecordsTheRigWithoutItsOneOffOptions) {

@@ -77,6 +77,30 @@ TEST(SimRig, TheBuiltInObjectIsChosenByTheRigSpecOrTheRigFile) {
   EXPECT_THROW(MakeBuiltinObject("cube"), core::InputError);
 }
 
+// safety.watchdog_ms (sim_rig_config.h): the safety default unless the rig file or the spec
+// (sim:watchdog_ms=N) lengthens it, and what the opened rig's scan then uses.
+TEST(SimRig, TheWatchdogTimeoutIsTheSafetyDefaultUnlessTheRigFileOrTheSpecSetsIt) {
+  using std::chrono::milliseconds;
+  EXPECT_EQ(SimRigByName("sim").watchdog_ms, 2000);
+  const auto with_safety = [](nlohmann::json safety) {
+    return DefaultJsonWith([&](auto& j) { j["safety"] = safety; });
+  };
+  EXPECT_EQ(ParseSimRig(with_safety({{"watchdog_ms", 45000}}), "rig.json").watchdog_ms, 45000);
+  ExpectRefusedNaming(with_safety({{"watchdog_ms", 50}}), "safety.watchdog_ms");
+  ExpectRefusedNaming(with_safety({{"watchdog_ms", 700000}}), "safety.watchdog_ms");
+  ExpectRefusedNaming(with_safety({{"watchdog_ms", "slow"}}), "safety.watchdog_ms");
+  ExpectRefusedNaming(with_safety({{"watchdog_s", 3}}), "safety.watchdog_s");
+
+  EXPECT_EQ(OpenRig("sim").watchdog_timeout, milliseconds(2000));
+  EXPECT_EQ(OpenRig("sim:ideal:watchdog_ms=30000").watchdog_timeout, milliseconds(30000));
+  const auto path = (std::filesystem::temp_directory_path() /
+                     ("colorscan_watchdog_rig_" + std::to_string(::getpid()) + ".json")).string();
+  std::ofstream(path) << with_safety({{"watchdog_ms", 45000}});
+  const milliseconds from_file = OpenRig(path).watchdog_timeout;
+  std::filesystem::remove(path);
+  EXPECT_EQ(from_file, milliseconds(45000));
+}
+
 TEST(SimRig, OpenRigRefusesUnknownSpecs) {
   EXPECT_THROW(OpenRig("simulator"), core::InputError);
   EXPECT_THROW(OpenRig("sim:turbo"), core::InputError);
