@@ -16,6 +16,7 @@
 #include "hardware/aravis/fake_gv_camera.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
+#include "tests/sanitizer_build.h"
 
 namespace colorscan::app {
 namespace {
@@ -49,7 +50,7 @@ ScanOutcome ScanInto(hw::Rig& rig, const std::string& dir) {
 
 TEST(ScanThroughAravis, PointsLieOnTheTrueSurfaceAsCloselyAsADirectSimulatedScan) {
   const std::string base = (fs::temp_directory_path() / ("colorscan_aravis_scan_" + std::to_string(::getpid()))).string();
-  hw::Rig rig = hw::OpenRig("sim");
+  hw::Rig rig = hw::OpenRig(testing_support::SimRigSpec("sim"));
   const ScanOutcome direct = ScanInto(rig, base + "_direct");
 
   // The simulated world now answers GigE Vision triggers on 127.0.0.1.

@@ -11,6 +11,7 @@
 #include "core/io/ply.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
+#include "tests/sanitizer_build.h"
 
 namespace colorscan::app {
 namespace {
@@ -23,7 +24,7 @@ class ScanEndToEnd : public ::testing::Test {
     project_ = (fs::temp_directory_path() / ("colorscan_e2e_" + std::to_string(::getpid()))).string();
     fs::remove_all(project_);
     PrepareOutputDirectory(project_, false);
-    hw::Rig rig = hw::OpenRig("sim");
+    hw::Rig rig = hw::OpenRig(testing_support::SimRigSpec("sim"));
     ScanOptions options;
     options.frames = 1;
     options.project_dir = project_;
@@ -116,7 +117,7 @@ TEST_F(ScanEndToEnd, AnOtherObjectFromAFileIsScannedToo) {
       sphere.faces.push_back({b, a + segments, b + segments});
     }
   core::WritePly(dir + "/sphere.ply", sphere);
-  hw::Rig rig = hw::OpenRig("sim", {dir + "/sphere.ply", 5});
+  hw::Rig rig = hw::OpenRig(testing_support::SimRigSpec("sim"), {dir + "/sphere.ply", 5});
   ScanOptions options;
   options.frames = 1;
   options.project_dir = dir + "/project";
