@@ -139,6 +139,17 @@ class LaserSafety : public ::testing::Test {
   core::OrganizedFrame Scan(core::Progress& progress, bool* cancelled) {
     return app::ScanFrame(rig_, sim_->simulation->true_calibration(), options_, progress, cancelled);
   }
+  // The message of the core::RuntimeError that ends the frame, or "(completed)".
+  std::string ScanFailure() {
+    core::SilentProgress progress;
+    bool cancelled = false;
+    try {
+      Scan(progress, &cancelled);
+    } catch (const core::RuntimeError& e) {
+      return e.what();
+    }
+    return "(completed)";
+  }
   int LaserPictures() const {
     int n = 0;
     for (const auto& r : camera_->records) n += r.filter_closed;
@@ -305,14 +316,8 @@ TEST_F(LaserSafety, TheWatchdogTurnsTheLaserOffWhenTheControllingThreadStalls) {
     // must turn it off.
     laser_on_at_end_of_stall = !WaitUntilOff(*rig_.laser);
   };
-  core::SilentProgress progress;
-  bool cancelled = false;
-  try {
-    Scan(progress, &cancelled);
-    FAIL() << "the frame completed after the watchdog tripped";
-  } catch (const core::RuntimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("watchdog"), std::string::npos) << e.what();
-  }
+  const std::string failure = ScanFailure();
+  EXPECT_NE(failure.find("watchdog"), std::string::npos) << failure;
   EXPECT_FALSE(laser_on_at_end_of_stall);  // off while the thread was still stuck
   EXPECT_FALSE(rig_.laser->IsOn());
 }
@@ -335,14 +340,8 @@ TEST_F(LaserSafety, TheWatchdogTripsNoSoonerThanTheTimeoutTheSimulatedRigWasOpen
     laser_off_in_stall = WaitUntilOff(*rig_.laser, 30s);
     off_after = std::chrono::steady_clock::now() - start;
   };
-  core::SilentProgress progress;
-  bool cancelled = false;
-  try {
-    Scan(progress, &cancelled);
-    FAIL() << "the frame completed after the watchdog tripped";
-  } catch (const core::RuntimeError& e) {
-    EXPECT_NE(std::string(e.what()).find("stalled for more than 1500 ms"), std::string::npos) << e.what();
-  }
+  const std::string failure = ScanFailure();
+  EXPECT_NE(failure.find("stalled for more than 1500 ms"), std::string::npos) << failure;
   EXPECT_TRUE(laser_off_in_stall);
   EXPECT_GE(off_after, kTimeout - 20ms);  // the kick came a little before `start`
   EXPECT_FALSE(rig_.laser->IsOn());
