@@ -16,20 +16,40 @@
 namespace colorscan::core {
 namespace {
 
-cv::Mat Gray8(const Image8& picture, PixelFormat format) {
-  cv::Mat gray8;
-  GrayPicture(picture, format).convertTo(gray8, CV_8U);
-  return gray8;
+// The detectors want 8 bits; the sub-pixel refinement works on the float picture (rounding
+// to 8 bits alone moved the simulated corners by ~0.02 px).
+struct Grays {
+  cv::Mat float_gray, gray8;
+};
+
+Grays MakeGrays(const Image8& picture, PixelFormat format) {
+  Grays g;
+  g.float_gray = GrayPicture(picture, format);
+  g.float_gray.convertTo(g.gray8, CV_8U);
+  return g;
+}
+
+// cornerSubPix on a picture smoothed by a Gaussian of up to 2 px (and at most a third of the
+// window's half size). On the sharp, box-integrated edges of a focused print the gradients are
+// aliased to the pixel grid and pull the corner by up to 0.2 px; smoothing is symmetric about
+// the corner and leaves a chessboard saddle where it is. Measured against the simulator's true
+// corners (16 views of the chessboard, default rig): 0.080 px RMS before, 0.018 px after
+// (docs/calibration.md).
+void RefineCorners(const cv::Mat& float_gray, int half_window_px, std::vector<cv::Point2f>* corners) {
+  const double sigma_px = std::min(2.0, half_window_px / 3.0);
+  cv::Mat smooth;
+  cv::GaussianBlur(float_gray, smooth, cv::Size(0, 0), sigma_px);
+  cv::cornerSubPix(smooth, *corners, cv::Size(half_window_px, half_window_px), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-5));
 }
 
 // cornerSubPix's window: about a third of the distance between neighbouring corners, so the
 // window never reaches the next corner.
-cv::Size SubPixWindow(const std::vector<cv::Point2f>& corners, int per_row) {
+int SubPixHalfWindow(const std::vector<cv::Point2f>& corners, int per_row) {
   double nearest = 1e9;
   for (std::size_t i = 0; i + 1 < corners.size(); ++i)
     if ((i + 1) % std::size_t(per_row) != 0) nearest = std::min(nearest, double(cv::norm(corners[i + 1] - corners[i])));
-  const int half = std::clamp(int(nearest / 3), 2, 15);
-  return {half, half};
+  return std::clamp(int(nearest / 3), 2, 15);
 }
 
 void Refuse(PlanarDetection* d, const std::string& view_name, const std::string& why) {
@@ -38,18 +58,17 @@ void Refuse(PlanarDetection* d, const std::string& view_name, const std::string&
   d->ids.clear(), d->pixels.clear(), d->x_in_target_mm.clear();
 }
 
-void Chessboard(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f>* corners) {
+void Chessboard(const Grays& gray, const PlanarTarget& t, std::vector<cv::Point2f>* corners) {
   const cv::Size pattern(t.columns - 1, t.rows - 1);
-  if (cv::findChessboardCorners(gray, pattern, *corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
-    cv::cornerSubPix(gray, *corners, SubPixWindow(*corners, pattern.width), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-4));
-    return;
-  }
-  corners->clear();
-  // The sector-based detector finds boards the classic one misses (blur, strong perspective);
-  // its corners are sub-pixel already.
-  if (!cv::findChessboardCornersSB(gray, pattern, *corners, cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY))
+  if (!cv::findChessboardCorners(gray.gray8, pattern, *corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
     corners->clear();
+    // The sector-based detector finds boards the classic one misses (blur, strong perspective).
+    if (!cv::findChessboardCornersSB(gray.gray8, pattern, *corners, cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY)) {
+      corners->clear();
+      return;
+    }
+  }
+  RefineCorners(gray.float_gray, SubPixHalfWindow(*corners, pattern.width), corners);
 }
 
 void Circles(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f>* centres) {
@@ -61,13 +80,13 @@ void Circles(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f
     centres->clear();
 }
 
-void Charuco(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f>* corners, std::vector<int>* ids) {
+void Charuco(const Grays& gray, const PlanarTarget& t, std::vector<cv::Point2f>* corners, std::vector<int>* ids) {
   const auto board = MakeCharucoBoard(t);
   std::vector<std::vector<cv::Point2f>> marker_corners;
   std::vector<int> marker_ids;
-  cv::aruco::detectMarkers(gray, board->dictionary, marker_corners, marker_ids);
+  cv::aruco::detectMarkers(gray.gray8, board->dictionary, marker_corners, marker_ids);
   if (marker_ids.empty()) return;
-  cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, gray, board, *corners, *ids);
+  cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, gray.gray8, board, *corners, *ids);
   if (corners->empty()) return;
   // Refined again (the interpolation's own refinement leaves a bias of about half a pixel on
   // the simulated board), with a window that stays within the white margin around the
@@ -77,8 +96,7 @@ void Charuco(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f
     if ((*ids)[i + 1] == (*ids)[i] + 1) square_px = std::min(square_px, double(cv::norm((*corners)[i + 1] - (*corners)[i])));
   const double margin_share = (t.square_mm - t.marker_mm) / (2 * t.square_mm);
   const int half = std::clamp(int(square_px * margin_share), 2, 15);
-  cv::cornerSubPix(gray, *corners, cv::Size(half, half), cv::Size(-1, -1),
-                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-4));
+  RefineCorners(gray.float_gray, half, corners);
 }
 
 // The smaller over the larger standard deviation of the points on the board: near 0 when the
@@ -106,7 +124,7 @@ PlanarDetection DetectPlanarTarget(const Image8& picture, PixelFormat format, co
   if (const std::string problem = options.Validate(); !problem.empty())
     throw InputError("planar detection options: " + problem);
   if (picture.width <= 0 || picture.height <= 0) throw InputError(view_name + ": empty picture");
-  const cv::Mat gray = Gray8(picture, format);
+  const Grays gray = MakeGrays(picture, format);
   const std::vector<Eigen::Vector3d> points = target.Points();
   std::vector<cv::Point2f> found;
   std::vector<int> ids;
@@ -120,7 +138,7 @@ PlanarDetection DetectPlanarTarget(const Image8& picture, PixelFormat format, co
     }
   } else {
     if (target.type == PlanarTargetType::kChessboard) Chessboard(gray, target, &found);
-    else Circles(gray, target, &found);
+    else Circles(gray.gray8, target, &found);
     const char* what = target.type == PlanarTargetType::kChessboard ? "chessboard corners" : "circles";
     if (found.size() != points.size()) {
       Refuse(&d, view_name, std::string("the ") + std::to_string(points.size()) + " " + what + " of " + target.name +
