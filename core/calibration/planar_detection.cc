@@ -29,22 +29,19 @@ Grays MakeGrays(const Image8& picture, PixelFormat format) {
   return g;
 }
 
-// cornerSubPix on a picture smoothed by a Gaussian of up to 2 px (and at most a third of the
-// window's half size). On the sharp, box-integrated edges of a focused print the gradients are
-// aliased to the pixel grid and pull the corner by up to 0.2 px; smoothing is symmetric about
-// the corner and leaves a chessboard saddle where it is. Measured against the simulator's true
-// corners (16 views of the chessboard, default rig): 0.080 px RMS before, 0.018 px after
+// cornerSubPix on the picture smoothed by a Gaussian of `smooth_px` (0: not smoothed). On the
+// sharp, box-integrated edges of a focused print the gradients are aliased to the pixel grid
+// and pull a corner by up to 0.2 px; smoothing is symmetric about the corner and leaves a
+// chessboard saddle where it is. Measured against the simulator's true corners (16 views of the
+// chessboard, default rig): 0.080 px RMS unsmoothed on 8 bits, 0.019 px smoothed by 2 px
 // (docs/calibration.md).
-void RefineCorners(const cv::Mat& float_gray, int half_window_px, std::vector<cv::Point2f>* corners) {
-  const double sigma_px = std::min(2.0, half_window_px / 3.0);
-  cv::Mat smooth;
-  cv::GaussianBlur(float_gray, smooth, cv::Size(0, 0), sigma_px);
+void RefineCorners(const cv::Mat& float_gray, int half_window_px, double smooth_px, std::vector<cv::Point2f>* corners) {
+  cv::Mat smooth = float_gray;
+  if (smooth_px > 0) cv::GaussianBlur(float_gray, smooth, cv::Size(0, 0), smooth_px);
   cv::cornerSubPix(smooth, *corners, cv::Size(half_window_px, half_window_px), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 100, 1e-5));
 }
 
-// cornerSubPix's window: about a third of the distance between neighbouring corners, so the
-// window never reaches the next corner.
 int SubPixHalfWindow(const std::vector<cv::Point2f>& corners, int per_row) {
   double nearest = 1e9;
   for (std::size_t i = 0; i + 1 < corners.size(); ++i)
@@ -58,17 +55,32 @@ void Refuse(PlanarDetection* d, const std::string& view_name, const std::string&
   d->ids.clear(), d->pixels.clear(), d->x_in_target_mm.clear();
 }
 
+// The sector-based detector at up to ~1000 px: on a 1280 x 1024 picture it finds every
+// simulated view, strongly tilted ones included, in ~0.15 s at half size (1 s at full size;
+// the classic detector misses boards tilted 55 degrees about a diagonal and takes ~10 s to
+// give up). Its corners are only a start: they are refined at full size.
+bool ChessboardSectorBased(const cv::Mat& gray8, const cv::Size& pattern, std::vector<cv::Point2f>* corners) {
+  if (gray8.cols <= 1000) return cv::findChessboardCornersSB(gray8, pattern, *corners, 0);
+  cv::Mat half;
+  cv::resize(gray8, half, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+  if (!cv::findChessboardCornersSB(half, pattern, *corners, 0)) return false;
+  // Pixel i of the half picture averages full pixels 2i and 2i + 1: its centre is at 2i + 0.5.
+  for (auto& c : *corners) c = 2 * c + cv::Point2f(0.5f, 0.5f);
+  return true;
+}
+
 void Chessboard(const Grays& gray, const PlanarTarget& t, std::vector<cv::Point2f>* corners) {
   const cv::Size pattern(t.columns - 1, t.rows - 1);
-  if (!cv::findChessboardCorners(gray.gray8, pattern, *corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
+  if (!ChessboardSectorBased(gray.gray8, pattern, corners)) {
     corners->clear();
-    // The sector-based detector finds boards the classic one misses (blur, strong perspective).
-    if (!cv::findChessboardCornersSB(gray.gray8, pattern, *corners, cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY)) {
+    if (!cv::findChessboardCorners(gray.gray8, pattern, *corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
       corners->clear();
       return;
     }
   }
-  RefineCorners(gray.float_gray, SubPixHalfWindow(*corners, pattern.width), corners);
+  // Smoothed by up to 2 px, at most a third of the window's half size.
+  const int half_window_px = SubPixHalfWindow(*corners, pattern.width);
+  RefineCorners(gray.float_gray, half_window_px, std::min(2.0, half_window_px / 3.0), corners);
 }
 
 void Circles(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f>* centres) {
@@ -96,7 +108,9 @@ void Charuco(const Grays& gray, const PlanarTarget& t, std::vector<cv::Point2f>*
     if ((*ids)[i + 1] == (*ids)[i] + 1) square_px = std::min(square_px, double(cv::norm((*corners)[i + 1] - (*corners)[i])));
   const double margin_share = (t.square_mm - t.marker_mm) / (2 * t.square_mm);
   const int half = std::clamp(int(square_px * margin_share), 2, 15);
-  RefineCorners(gray.float_gray, half, corners);
+  // Not smoothed: that would bring the markers' edges into the small window (measured: 0.17 px
+  // RMS against the truth unsmoothed, 0.37 px smoothed by 2 px).
+  RefineCorners(gray.float_gray, half, 0, corners);
 }
 
 // The smaller over the larger standard deviation of the points on the board: near 0 when the

@@ -1,5 +1,5 @@
 #pragma once
-// Finding a planar board in a picture: chessboard inner corners (OpenCV's detector, refined to
+// Finding a planar board in a picture: chessboard inner corners (OpenCV's detectors, refined to
 // sub-pixel by cornerSubPix), ChArUco corners (ArUco markers, then the chessboard corners
 // between them, each known by its id), asymmetric circle grids (blob centres ordered into
 // OpenCV's grid). A chessboard or circle grid must be seen whole: part of one cannot be told
