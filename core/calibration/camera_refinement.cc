@@ -44,8 +44,8 @@ void ViewResiduals(const CalibrationView& view, const CameraIntrinsics& camera, 
 
 class Problem {
  public:
-  Problem(const std::vector<CalibrationView>& views, const CameraIntrinsics& base, bool distortion)
-      : views_(views), base_(base), distortion_(distortion) {
+  Problem(const std::vector<CalibrationView>& views, const CameraIntrinsics& base, const CameraRefinementOptions& options)
+      : views_(views), base_(base), options_(options) {
     for (const auto& v : views) {
       offsets_.push_back(rows_);
       rows_ += 2 * int(v.pixels.size());
@@ -66,7 +66,7 @@ class Problem {
   Eigen::MatrixXd Jacobian(const Eigen::VectorXd& p) const {
     Eigen::MatrixXd j = Eigen::MatrixXd::Zero(rows_, params());
     for (int k = 0; k < kIntrinsics; ++k) {
-      if (k >= 4 && !distortion_) continue;
+      if (options_.Fixed(k)) continue;
       const double h = k < 4 ? 1e-6 * std::max(1.0, std::abs(p[k])) : 1e-7;
       Eigen::VectorXd plus = p, minus = p;
       plus[k] += h, minus[k] -= h;
@@ -93,7 +93,7 @@ class Problem {
  private:
   const std::vector<CalibrationView>& views_;
   CameraIntrinsics base_;
-  bool distortion_;
+  CameraRefinementOptions options_;
   std::vector<int> offsets_;
   int rows_ = 0;
 };
@@ -105,7 +105,7 @@ CameraRefinement RefineCamera(const std::vector<CalibrationView>& views, const C
                               const CameraRefinementOptions& options) {
   if (views.size() != camera_from_target.size() || views.empty())
     throw InputError("camera refinement: one start pose per view is needed");
-  const Problem problem(views, camera, options.distortion);
+  const Problem problem(views, camera, options);
   Eigen::VectorXd p(problem.params());
   p << camera.fx_px, camera.fy_px, camera.cx_px, camera.cy_px, camera.distortion[0], camera.distortion[1],
       camera.distortion[2], camera.distortion[3], camera.distortion[4], Eigen::VectorXd::Zero(kPose * int(views.size()));
@@ -153,14 +153,16 @@ CameraRefinement RefineCamera(const std::vector<CalibrationView>& views, const C
   }
   out.rms_px = std::sqrt(cost / (problem.rows() / 2));
   // Standard deviations from the covariance sigma^2 (J^T J)^-1, sigma^2 = cost / (residuals - params).
-  const int free = problem.rows() - problem.params() - (options.distortion ? 0 : 5);
+  int fixed = 0;
+  for (int k = 0; k < kIntrinsics; ++k) fixed += options.Fixed(k) ? 1 : 0;
+  const int free = problem.rows() - problem.params() + fixed;
   if (free > 0) {
     Eigen::MatrixXd jtj = j.transpose() * j;
-    if (!options.distortion)
-      for (int k = 4; k < kIntrinsics; ++k) jtj(k, k) = 1;  // fixed: keep the matrix invertible
+    for (int k = 0; k < kIntrinsics; ++k)
+      if (options.Fixed(k)) jtj(k, k) = 1;  // its column is 0: keep the matrix invertible
     const Eigen::MatrixXd covariance = jtj.inverse() * (cost / free);
     for (int k = 0; k < kIntrinsics; ++k)
-      out.intrinsics_std[std::size_t(k)] = (k >= 4 && !options.distortion) ? 0 : std::sqrt(std::max(0.0, covariance(k, k)));
+      out.intrinsics_std[std::size_t(k)] = options.Fixed(k) ? 0 : std::sqrt(std::max(0.0, covariance(k, k)));
   }
   return out;
 }

@@ -19,6 +19,9 @@ struct CameraRefinementOptions {
   int max_iterations = 200;        // (>= 1)
   double relative_tolerance = 1e-12;  // stop when the cost falls by less than this share (> 0)
   bool distortion = true;          // refine k1 k2 p1 p2 k3, else keep them at the start values
+  bool fix_k3 = false;             // keep k3 at its start value (a narrow field cannot measure it)
+  // Whether intrinsic k (fx fy cx cy k1 k2 p1 p2 k3) is held at its start value.
+  bool Fixed(int k) const { return (k >= 4 && !distortion) || (k == 8 && fix_k3); }
 };
 
 struct CameraRefinement {

@@ -123,6 +123,25 @@ Eigen::Isometry3d PoseFromHomography(const Eigen::Matrix3d& k, const Eigen::Matr
   return pose;
 }
 
+namespace {
+
+// With a narrow field (the default rig's 16 mm lens sees +- 12 degrees) r^6 hardly changes
+// over the picture, and k3 trades with k1, k2 (on 16 simulated views k3 came out 4.6 +- 5 with
+// k2 -0.41 for a true 0 and 0.09): the distortion is then off by 0.2 px at the picture's
+// corners although every point fits. So k3 is kept only when the views measure it (|k3| over
+// 3 standard deviations), else it is held at 0 and the rest refined again.
+CameraRefinement RefineWithMeasurableK3(const std::vector<CalibrationView>& views, const CameraRefinement& start) {
+  CameraRefinement refined = RefineCamera(views, start.camera, start.camera_from_target);
+  if (std::abs(refined.camera.distortion[4]) > 3 * refined.intrinsics_std[8]) return refined;
+  CameraRefinementOptions without_k3;
+  without_k3.fix_k3 = true;
+  CameraIntrinsics camera = refined.camera;
+  camera.distortion[4] = 0;
+  return RefineCamera(views, camera, refined.camera_from_target, without_k3);
+}
+
+}  // namespace
+
 CameraCalibrationResult CalibratePlanarCamera(const std::vector<CalibrationView>& views,
                                               const CameraCalibrationOptions& options) {
   if (const std::string problem = options.Validate(); !problem.empty())
@@ -155,7 +174,7 @@ CameraCalibrationResult CalibratePlanarCamera(const std::vector<CalibrationView>
   pinhole.distortion = false;
   pinhole.max_iterations = 20;
   const CameraRefinement first = RefineCamera(views, start, poses, pinhole);
-  const CameraRefinement refined = RefineCamera(views, first.camera, first.camera_from_target);
+  const CameraRefinement refined = RefineWithMeasurableK3(views, first);
   result.camera = refined.camera;
   result.rms_px = refined.rms_px;
   result.intrinsics_std = refined.intrinsics_std;

@@ -321,7 +321,9 @@ TEST(PlanarOnPhotographs, AgreesWithOpenCvsCalibrateCameraOnTheSameCorners) {
   }
   cv::Mat k, dist;
   std::vector<cv::Mat> rvecs, tvecs;
-  const double cv_rms = cv::calibrateCamera(objects, images, cv::Size(width, height), k, dist, rvecs, tvecs, 0,
+  // The same model: k3 held at 0 when ours found the photographs do not measure it.
+  const int flags = ours.intrinsics_std[8] == 0 ? cv::CALIB_FIX_K3 : 0;
+  const double cv_rms = cv::calibrateCamera(objects, images, cv::Size(width, height), k, dist, rvecs, tvecs, flags,
                                             cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 300, 1e-14));
   core::CameraIntrinsics theirs = ours.camera;
   theirs.fx_px = k.at<double>(0, 0), theirs.fy_px = k.at<double>(1, 1);
@@ -330,7 +332,8 @@ TEST(PlanarOnPhotographs, AgreesWithOpenCvsCalibrateCameraOnTheSameCorners) {
   std::cout << views.size() << " photographs: ours fx " << ours.camera.fx_px << " fy " << ours.camera.fy_px << " cx "
             << ours.camera.cx_px << " cy " << ours.camera.cy_px << " RMS " << ours.rms_px << "; calibrateCamera fx "
             << theirs.fx_px << " fy " << theirs.fy_px << " cx " << theirs.cx_px << " cy " << theirs.cy_px << " RMS " << cv_rms
-            << "; distortion apart by up to " << DistortionDifferencePx(ours.camera, theirs) << " px\n";
+            << "; distortion apart by up to " << DistortionDifferencePx(ours.camera, theirs) << " px"
+            << (flags ? " (k3 held at 0 by both)" : " (k3 refined by both)") << "\n";
   EXPECT_NEAR(ours.rms_px, cv_rms, 1e-3 * cv_rms);
   EXPECT_NEAR(ours.camera.fx_px, theirs.fx_px, 1e-3 * theirs.fx_px);
   EXPECT_NEAR(ours.camera.fy_px, theirs.fy_px, 1e-3 * theirs.fy_px);
