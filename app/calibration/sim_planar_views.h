@@ -18,7 +18,7 @@
 
 namespace colorscan::app {
 
-// `count` (2..16) board poses in the world, the first facing the camera squarely.
+// `count` (2..24) board poses in the world, the first facing the camera squarely.
 std::vector<Eigen::Isometry3d> SimPlanarPlacements(const core::PlanarTarget& target, const core::Calibration& truth,
                                                    int count);
 

@@ -1,6 +1,6 @@
 // Planar boards and Zhang's method: the target files, detection on the simulated rig against
 // its ground truth, the closed form on exact projections, the figures of issue 3 on the default
-// rig "sim" (12 chessboard views, noise seed 1), and agreement with OpenCV's calibrateCamera
+// rig "sim" (24 chessboard views, noise seed 1), and agreement with OpenCV's calibrateCamera
 // on the corners detected in OpenCV's own sample photographs (opencv-doc, a real camera).
 #include <gtest/gtest.h>
 
@@ -143,6 +143,20 @@ TEST(ZhangMethod, RefinementRecoversTheDistortedCameraFromExactCorners) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.camera.distortion[std::size_t(i)], camera.distortion[std::size_t(i)], 1e-5);
 }
 
+// The other side of the k3 rule: a k3 the views do measure (exact corners, a k3 moving the
+// picture's corners by ~0.6 px) is refined, not held at 0.
+TEST(ZhangMethod, RefinementKeepsAK3TheViewsMeasure) {
+  SimRig rig;
+  core::CameraIntrinsics camera = rig.truth.camera;
+  camera.distortion = {-0.12, 0.09, 0.0004, -0.0003, 2.0};
+  const auto views = ExactViews(camera, rig.truth, 8);
+  core::CameraCalibrationOptions options;
+  options.width_px = camera.width_px, options.height_px = camera.height_px;
+  const core::CameraCalibrationResult r = core::CalibratePlanarCamera(views, options);
+  EXPECT_NEAR(r.camera.distortion[4], 2.0, 0.01);
+  EXPECT_GT(r.intrinsics_std[8], 0.0);
+}
+
 TEST(ZhangMethod, OneViewIsRefusedWithTheReason) {
   SimRig rig;
   const auto views = ExactViews(rig.truth.camera, rig.truth, 2);
@@ -232,22 +246,37 @@ void ExpectTruthWithinThreeSigma(const core::CameraIntrinsics& t, const core::Ca
   for (int i = 0; i < 4; ++i) EXPECT_LT(std::abs(estimate[i] - truth[i]), 3 * r.intrinsics_std[std::size_t(i)]) << i;
 }
 
-// Issue 3's floors on the default rig: focal within 0.05 %, RMS within 20 % of the noise's.
-// Not met on a planar board with this 16 mm lens (a 24 x 19 degree field): the principal
-// point (0.5 px) and the distortion (0.05 px); docs/calibration.md gives the measured values.
-TEST(PlanarOnSim, ChessboardMeetsTheFocalAndRmsFigures) {
+// Issue 3's floors on the default rig (24 chessboard views, noise seed 1): focal lengths within
+// 0.05 %, distortion within 0.05 px of the truth over the whole picture, RMS within 20 % of
+// what the corner noise implies. The principal point's floor (0.5 px) is not met on a planar
+// board with this 16 mm lens: it comes with a standard deviation of ~0.4-0.5 px, and the truth
+// must lie within 3 of them (docs/calibration.md gives the measured values).
+TEST(PlanarOnSim, ChessboardMeetsTheFocalDistortionAndRmsFloors) {
   SimRig rig;
-  const SimViews sim = RenderAndDetect(rig, core::PlanarTargetByName("chessboard"), 16, 1);
-  ASSERT_EQ(sim.views.size(), 16u);
-  EXPECT_LT(sim.detection_rms_px, 0.1);
+  const SimViews sim = RenderAndDetect(rig, core::PlanarTargetByName("chessboard"), 24, 1);
+  ASSERT_EQ(sim.views.size(), 24u);
+  EXPECT_LT(sim.detection_rms_px, 0.025);  // the smoothed corner refinement (planar_detection.cc)
   const core::CameraCalibrationResult r = Calibrate(rig, sim);
   const core::CameraIntrinsics& t = rig.truth.camera;
   EXPECT_LT(std::abs(r.camera.fx_px / t.fx_px - 1), 0.0005) << r.camera.fx_px << " vs " << t.fx_px;
   EXPECT_LT(std::abs(r.camera.fy_px / t.fy_px - 1), 0.0005) << r.camera.fy_px << " vs " << t.fy_px;
+  EXPECT_LT(DistortionDifferencePx(r.camera, t), 0.05);
   ExpectRmsAsTheNoiseImplies(sim, r);
   ExpectTruthWithinThreeSigma(t, r);
   EXPECT_GT(r.coverage, 0.9);
   for (const auto& v : r.views) EXPECT_FALSE(v.flagged) << v.name;
+}
+
+// k3 trades with k1 and k2 in this narrow field: it is held at 0 (its standard deviation
+// reported as 0) because the views do not measure it.
+TEST(PlanarOnSim, ChessboardViewsOfANarrowFieldHoldK3AtZero) {
+  SimRig rig;
+  const SimViews sim = RenderAndDetect(rig, core::PlanarTargetByName("chessboard"), 8, 4);
+  ASSERT_EQ(sim.views.size(), 8u);
+  const core::CameraCalibrationResult r = Calibrate(rig, sim);
+  EXPECT_EQ(r.camera.distortion[4], 0.0);
+  EXPECT_EQ(r.intrinsics_std[8], 0.0);
+  EXPECT_GT(r.intrinsics_std[5], 0.0);  // k2 is still refined
 }
 
 TEST(PlanarOnSim, CharucoCalibratesWithinItsReportedUncertainty) {
