@@ -1,7 +1,7 @@
 #pragma once
 // Camera calibration on a planar board on the simulated rig: the simulator stands in for the
 // engineer's hands and holds the board at `count` poses that together cover the picture
-// (tilted by 35 to 50 degrees about various axes, turned in its plane, in the middle, at the edges
+// (tilted by 40 to 60 degrees about various axes, turned in its plane, in the middle, at the edges
 // and in the corners), each wholly in view; every picture is detected and Zhang's method
 // calibrates from them.
 
