@@ -22,17 +22,11 @@ struct ColorArguments {
   unsigned seed = 1;
 };
 
-void CheckOutFile(const std::string& out) {
-  const auto parent = std::filesystem::absolute(out).parent_path();
-  if (!std::filesystem::is_directory(parent)) throw core::InputError("--out " + out + ": its folder does not exist");
-  if (std::filesystem::is_directory(out)) throw core::InputError("--out " + out + ": is a folder, a file name is needed");
-}
-
 int RunColor(const ColorArguments& a) {
   if (a.rig.empty() == a.image.empty()) throw core::InputError("calibrate color: give either --rig or --image");
   const core::ColorChart chart = core::ColorChartByName(a.chart);
   core::Calibration calibration = core::ReadCalibration(a.calibration);
-  CheckOutFile(a.out);
+  CheckOut(a.out);
   ColorCalibrationResult result;
   if (!a.image.empty()) {
     const core::Image8 picture = core::ReadPictureRgb(a.image);

@@ -17,6 +17,13 @@
 #include "hardware/rig.h"
 
 namespace colorscan::app::cli {
+
+void CheckOut(const std::string& out) {
+  const auto parent = std::filesystem::absolute(out).parent_path();
+  if (!std::filesystem::is_directory(parent)) throw core::InputError("--out " + out + ": its folder does not exist");
+  if (std::filesystem::is_directory(out)) throw core::InputError("--out " + out + ": is a folder, a file name is needed");
+}
+
 namespace {
 
 struct CalibrateArguments {
@@ -42,11 +49,6 @@ core::TwoPlaneTarget Target(const std::string& spec) {
   return core::TwoPlaneTargetByName(spec);
 }
 
-void CheckOut(const std::string& out) {
-  const auto parent = std::filesystem::absolute(out).parent_path();
-  if (!std::filesystem::is_directory(parent)) throw core::InputError("--out " + out + ": its folder does not exist");
-  if (std::filesystem::is_directory(out)) throw core::InputError("--out " + out + ": is a folder, a file name is needed");
-}
 
 // Photographs: every picture that shows the target becomes a view; the others are named and skipped.
 core::Calibration CalibrateFromImages(const CalibrateArguments& a, const core::TwoPlaneTarget& target) {

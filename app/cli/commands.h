@@ -23,4 +23,7 @@ void AddMergeCommand(CLI::App& app, Runner& run);
 void AddSupportBundleCommand(CLI::App& app, Runner& run);
 void AddCheckCommand(CLI::App& app, Runner& run);  // the calibration check (artifacts)
 
+// Throws InputError when `out` cannot be a calibration file to write: its folder missing, or a folder.
+void CheckOut(const std::string& out);
+
 }  // namespace colorscan::app::cli

@@ -20,8 +20,7 @@ struct YamlArguments {
 
 void CheckOutFile(const std::string& out, const std::string& input) {
   namespace fs = std::filesystem;
-  if (!fs::is_directory(fs::absolute(out).parent_path())) throw core::InputError("--out " + out + ": its folder does not exist");
-  if (fs::is_directory(out)) throw core::InputError("--out " + out + ": is a folder, a file name is needed");
+  CheckOut(out);
   if (fs::exists(out) && fs::exists(input) && fs::equivalent(out, input))
     throw core::InputError("--out " + out + ": is the input file; write to another file");
 }
