@@ -6,6 +6,7 @@
 
 #include "core/common/errors.h"
 #include "core/io/atomic_file.h"
+#include "core/calibration/target_file.h"
 #include "core/io/json_fields.h"
 
 namespace colorscan::core {
@@ -16,11 +17,8 @@ const char* const kColorCheckerJson =
 #include "colorchecker24_target.inc"
     ;
 
-void CheckHeader(const JsonFields& f, const Json& root) {
-  if (f.String(f.Get(root, "format", ""), "format") != "colorscan-target") f.Fail("format", "\"colorscan-target\"");
-  const int version = f.Integer(f.Get(root, "version", ""), "version", 0, 1000000);
-  if (version > 1) f.Fail("version", "1 (this file is version " + std::to_string(version) + ", from a newer colorscan)");
-  if (version < 1) f.Fail("version", "1");
+// The type; format and version are checked as in every target file (ParseTargetFile).
+void CheckType(const JsonFields& f, const Json& root) {
   if (f.String(f.Get(root, "type", ""), "type") != "color-chart") f.Fail("type", "\"color-chart\"");
 }
 
@@ -70,8 +68,8 @@ std::string ColorChart::Validate() const {
 
 ColorChart ParseColorChart(const std::string& json_text, const std::string& source_name) {
   const JsonFields f(source_name);
-  const Json root = f.Parse(json_text);
-  CheckHeader(f, root);
+  const Json root = ParseTargetFile(f, json_text);
+  CheckType(f, root);
   ColorChart chart;
   if (root.contains("name")) chart.name = f.String(root["name"], "name");
   chart.rows = f.Integer(f.Get(root, "rows", ""), "rows", 2, 20);
@@ -82,11 +80,7 @@ ColorChart ParseColorChart(const std::string& json_text, const std::string& sour
   if (root.contains("board_reflectance"))
     chart.board_reflectance = f.NumberIn(root["board_reflectance"], "board_reflectance", 0, 1);
   chart.patches = ParsePatches(f, f.Get(root, "patches", ""));
-  const std::string problem = chart.Validate();
-  if (!problem.empty()) {
-    const auto colon = problem.find(':');
-    f.Fail(problem.substr(0, colon), problem.substr(colon + 2));
-  }
+  FailOnProblem(f, chart.Validate());
   return chart;
 }
 

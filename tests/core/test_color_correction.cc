@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include <Eigen/LU>
 #include <nlohmann/json.hpp>
@@ -70,6 +72,25 @@ TEST(ColorChart, ABadChartFileNamesTheField) {
     EXPECT_NE(std::string(e.what()).find("chart.json"), std::string::npos) << e.what();
   }
   EXPECT_THROW(ColorChartByName("no-such-chart.json"), InputError);
+}
+
+// The chart file's header is every target file's (target_file.h): a newer version and a wrong
+// format are refused by name.
+TEST(ColorChart, ANewerOrForeignChartFileIsRefusedNamingTheHeaderField) {
+  const std::string body = R"("type": "color-chart", "rows": 2, "columns": 2, "patch_mm": 10, "gap_mm": 2,
+    "border_mm": 3, "patches": [{"name": "a", "srgb": [1, 2, 3]}, {"name": "b", "srgb": [4, 5, 6]},
+    {"name": "c", "srgb": [7, 8, 9]}, {"name": "white", "srgb": [243, 243, 242]}]})";
+  EXPECT_EQ(ParseColorChart(R"({"format": "colorscan-target", "version": 1, )" + body, "ok.json").patches.size(), 4u);
+  for (const auto& [header, field] : {std::pair{R"({"format": "colorscan-target", "version": 3, )", "version 3"},
+                                      std::pair{R"({"format": "something-else", "version": 1, )", "format"}}) {
+    try {
+      ParseColorChart(header + body, "chart.json");
+      FAIL() << "accepted " << header;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("chart.json"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ColorCorrection, TheFitRecoversTheKnownMatrixAndTheChartsColors) {
