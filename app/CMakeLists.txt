@@ -5,6 +5,7 @@ colorscan_library(colorscan_app
   calibration/camera_wizard.cc
   calibration/filter_shift.cc
   calibration/color_calibration.cc
+  calibration/color_wizard.cc
   calibration/laser_wizard.cc
   calibration/sim_calibration.cc
   calibration/sim_target_views.cc

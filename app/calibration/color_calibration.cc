@@ -12,17 +12,9 @@
 namespace colorscan::app {
 namespace {
 
-// Takes the chart away whichever way the scope ends.
-class ChartAway {
- public:
-  explicit ChartAway(hw::sim::SimWorld& world) : world_(world) {}
-  ~ChartAway() { world_.ShowColorChart(std::nullopt); }
-  ChartAway(const ChartAway&) = delete;
-  ChartAway& operator=(const ChartAway&) = delete;
-
- private:
-  hw::sim::SimWorld& world_;
-};
+// How far (mm, along the camera's x) the partly-out-of-view hold moves the chart: half its
+// width leaves its right columns outside the picture on the simulated rigs.
+constexpr double kOutOfViewShiftMm = 75;
 
 std::string Triple(const Eigen::Vector3d& v) {
   char text[64];
@@ -32,19 +24,31 @@ std::string Triple(const Eigen::Vector3d& v) {
 
 }  // namespace
 
+ColorCalibrationResult MeasureColorChart(const core::Image8& rgb, const core::ColorChart& chart, double black_dn,
+                                         const ColorCalibrationOptions& options, std::string* reason) {
+  ColorCalibrationResult result;
+  reason->clear();
+  result.detection = core::DetectColorChart(rgb, chart, options.detection);
+  if (!result.detection.found) {
+    *reason = "the color chart " + chart.name + " was not found: " + result.detection.reason;
+    return result;
+  }
+  try {
+    result.fit = core::FitColorCorrection(chart, result.detection.patch_dn, black_dn, options.fit);
+  } catch (const core::InputError& e) {
+    *reason = e.what();
+  }
+  return result;
+}
+
 ColorCalibrationResult CalibrateColorFromPicture(const core::Image8& picture, core::PixelFormat format,
                                                  const std::string& source, const core::ColorChart& chart,
                                                  const ColorCalibrationOptions& options,
                                                  core::Calibration* calibration) {
-  ColorCalibrationResult result;
-  result.detection = core::DetectColorChart(core::ToRgb(picture, format), chart, options.detection);
-  if (!result.detection.found)
-    throw core::InputError(source + ": the color chart " + chart.name + " was not found: " + result.detection.reason);
-  try {
-    result.fit = core::FitColorCorrection(chart, result.detection.patch_dn, calibration->color.black_dn, options.fit);
-  } catch (const core::InputError& e) {
-    throw core::InputError(source + ": " + e.what());
-  }
+  std::string reason;
+  ColorCalibrationResult result =
+      MeasureColorChart(core::ToRgb(picture, format), chart, calibration->color.black_dn, options, &reason);
+  if (!reason.empty()) throw core::InputError(source + ": " + reason);
   calibration->color = result.fit.response;
   return result;
 }
@@ -66,17 +70,30 @@ hw::sim::ColorChartPlacement SimColorChartPlacement(const core::ColorChart& char
   return p;
 }
 
+SimChartInView::SimChartInView(hw::Rig& rig, const core::ColorChart& chart, SimChartHold hold) : rig_(rig) {
+  if (!rig_.simulation) return;
+  hw::sim::SimWorld& world = *rig_.simulation;
+  const auto& look_at = world.rig().camera.look_at_mm;
+  const Eigen::Isometry3d& camera_from_world = world.true_calibration().camera_from_world;
+  // The engineer's hands: where the chart is held; the fit only sees the picture.
+  hw::sim::ColorChartPlacement placement =
+      SimColorChartPlacement(chart, camera_from_world, Eigen::Vector3d(look_at[0], look_at[1], look_at[2]));
+  if (hold == SimChartHold::kPartlyOutOfView)
+    placement.world_from_chart.translation() +=
+        camera_from_world.linear().transpose() * Eigen::Vector3d(kOutOfViewShiftMm, 0, 0);
+  world.ShowColorChart(placement);
+}
+
+SimChartInView::~SimChartInView() {
+  if (rig_.simulation) rig_.simulation->ShowColorChart(std::nullopt);
+}
+
 ColorCalibrationResult CalibrateColorOnSim(hw::Rig& rig, const core::ColorChart& chart,
                                            const ColorCalibrationOptions& options, core::Calibration* calibration) {
   if (!rig.simulation) throw core::InputError("this calibration run needs a simulated rig (--rig sim or sim:ideal)");
-  hw::sim::SimWorld& world = *rig.simulation;
-  const auto& look_at = world.rig().camera.look_at_mm;
   hw::Picture picture;
   {
-    ChartAway away(world);
-    // The engineer's hands: where the chart is held; the fit only sees the picture.
-    world.ShowColorChart(SimColorChartPlacement(chart, world.true_calibration().camera_from_world,
-                                                Eigen::Vector3d(look_at[0], look_at[1], look_at[2])));
+    const SimChartInView held(rig, chart);
     picture = CaptureTargetPicture(rig, options.grab_timeout);
   }
   return CalibrateColorFromPicture(picture.image, picture.format, "the simulated chart picture", chart, options,

@@ -30,6 +30,12 @@ struct ColorCalibrationResult {
   core::ColorFitResult fit;
 };
 
+// Finds the chart in a demosaiced (RGB) picture and fits on it, without throwing on a bad
+// picture: when the chart is not found or too few patches are measured, `*reason` says why and
+// the fit is left empty (the detection is kept, for the review).
+ColorCalibrationResult MeasureColorChart(const core::Image8& rgb, const core::ColorChart& chart, double black_dn,
+                                         const ColorCalibrationOptions& options, std::string* reason);
+
 // Fits on one picture of the chart; `source` names it in errors. The black level is the
 // calibration's (`calibration.color.black_dn`), the result replaces `calibration->color`.
 // Throws core::InputError when the chart is not found (with the detector's reason) or too few
@@ -38,6 +44,23 @@ ColorCalibrationResult CalibrateColorFromPicture(const core::Image8& picture, co
                                                  const std::string& source, const core::ColorChart& chart,
                                                  const ColorCalibrationOptions& options,
                                                  core::Calibration* calibration);
+
+// Where the simulator's hands hold the chart: in view (at SimColorChartPlacement's default
+// turn), or with part of it out of the picture (a capture the wizard must refuse).
+enum class SimChartHold { kInView, kPartlyOutOfView };
+
+// Shows the chart on a simulated rig for the scope's lifetime; takes it away on every way out.
+// Does nothing on a real rig (the engineer holds the chart).
+class SimChartInView {
+ public:
+  SimChartInView(hw::Rig& rig, const core::ColorChart& chart, SimChartHold hold = SimChartHold::kInView);
+  ~SimChartInView();
+  SimChartInView(const SimChartInView&) = delete;
+  SimChartInView& operator=(const SimChartInView&) = delete;
+
+ private:
+  hw::Rig& rig_;
+};
 
 // On a simulated rig: the simulator places the chart in front of the camera (as an engineer
 // would), one color picture is taken through the rig's camera (laser off, filter open), the

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/calibration/color_calibration.h"
+#include "app/calibration/color_wizard.h"
 #include "app/cli/commands.h"
 #include "core/calibration/calibration_file.h"
 #include "core/calibration/picture_files.h"
@@ -22,24 +23,27 @@ struct ColorArguments {
   unsigned seed = 1;
 };
 
+// The chart wizard's engine (app/calibration/color_wizard.h), walked once: a photograph is
+// loaded, or one picture taken through the rig's camera (on a simulated rig the simulator
+// holds the chart in view; on a real one the engineer holds it there); a refused capture is
+// the error, with its reason (move the chart and run again).
 int RunColor(const ColorArguments& a) {
   if (a.rig.empty() == a.image.empty()) throw core::InputError("calibrate color: give either --rig or --image");
-  const core::ColorChart chart = core::ColorChartByName(a.chart);
-  core::Calibration calibration = core::ReadCalibration(a.calibration);
+  core::ColorChart chart = core::ColorChartByName(a.chart);
+  ColorWizard wizard(core::ReadCalibration(a.calibration), std::move(chart));
   CheckOut(a.out);
-  ColorCalibrationResult result;
   if (!a.image.empty()) {
-    const core::Image8 picture = core::ReadPictureRgb(a.image);
-    result = CalibrateColorFromPicture(picture, core::PixelFormat::kRgb8, a.image, chart, {}, &calibration);
+    wizard.Load(core::ReadPictureRgb(a.image), core::PixelFormat::kRgb8, a.image);
   } else {
     hw::Rig rig = hw::OpenRig(a.rig, {"", a.seed});
-    if (!rig.simulation)
-      throw core::InputError("--rig " + a.rig + ": on a real rig, photograph the chart and give --image PICTURE "
-                             "(docs/calibration.md, \"Color\")");
-    result = CalibrateColorOnSim(rig, chart, {}, &calibration);
+    const SimChartInView held(rig, wizard.chart());
+    wizard.Capture(rig);
   }
-  std::cout << ColorCalibrationReport(result);
-  core::WriteCalibration(a.out, calibration);
+  if (!wizard.capture().accepted)
+    throw core::InputError(wizard.capture().reason + (a.rig.empty() ? "" : " (hold the whole chart in view, laser off)"));
+  std::cout << ColorCalibrationReport(wizard.capture().result);
+  wizard.Accept();
+  wizard.Save(a.out);
   std::cout << "wrote the color calibration to " << a.out << "\n";
   return 0;
 }
@@ -49,7 +53,7 @@ int RunColor(const ColorArguments& a) {
 void AddCalibrateColorCommand(CLI::App& calibrate, Runner& run) {
   auto args = std::make_shared<ColorArguments>();
   CLI::App* color = calibrate.add_subcommand("color", "White balance and color matrix from the 24-patch color chart");
-  color->add_option("--rig", args->rig, "sim or sim:ideal (the simulator holds the chart in front of the camera)");
+  color->add_option("--rig", args->rig, "the rig whose camera photographs the chart (sim, sim:ideal: the simulator holds it in view)");
   color->add_option("--image", args->image, "a photograph (PNG/JPEG) of the chart, laser off");
   color->add_option("--chart", args->chart, "colorchecker24, or a color-chart JSON")->capture_default_str();
   color->add_option("--calibration", args->calibration, "CAL.json to add the color calibration to")->required();

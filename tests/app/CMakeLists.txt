@@ -95,3 +95,5 @@ colorscan_test(test_planar_cli SOURCES test_planar_cli.cc
   LIBS colorscan_app opencv_imgcodecs opencv_core LABELS cli)
 target_compile_definitions(test_planar_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_planar_cli colorscan-cli)
+# The color chart wizard's engine on the simulated rig: a refused capture retaken, the saved matrix.
+colorscan_test(test_color_wizard SOURCES test_color_wizard.cc LIBS colorscan_app LABELS app)
