@@ -29,6 +29,7 @@
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
 #include "tests/ui/pixel_census.h"
+#include "tests/ui/sim_window_fixture.h"
 #include "tests/ui/wait_for.h"
 #include "ui/calibration/calibration_charts.h"
 #include "ui/calibration/camera_calibration_wizard.h"
@@ -54,38 +55,14 @@ std::string ReadText(const QString& path) {
   return text.str();
 }
 
-class CalibrationWizardTest : public ::testing::Test {
+class CalibrationWizardTest : public SimWindowTest {
  protected:
   static void SetUpTestSuite() { truth_ = new core::Calibration(hw::OpenRig("sim").simulation->true_calibration()); }
   static void TearDownTestSuite() { delete truth_; }
 
   void SetUp() override {
     ASSERT_TRUE(dir_.isValid());
-    window_ = std::make_unique<MainWindow>(MainWindowOptions{.rig_spec = "sim"});
-    QObject::connect(window_->controller(), &RigController::stateChanged, window_.get(),
-                     [this](const RigState& state) { state_ = state; });
-    window_->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
-    ASSERT_TRUE(WaitFor([this] { return state_.open; }, 60000)) << "the simulated rig did not open";
-  }
-
-  template <typename T>
-  T* Find(QWidget* parent, const char* name) {
-    T* found = parent->findChild<T*>(QString::fromLatin1(name));
-    EXPECT_NE(found, nullptr) << name;
-    return found;
-  }
-
-  // Clicks `button` once it is enabled.
-  bool Click(QPushButton* button, int timeout_ms) {
-    if (!WaitFor([button] { return button->isEnabled(); }, timeout_ms)) return false;
-    QTest::mouseClick(button, Qt::LeftButton);
-    return true;
-  }
-
-  bool NextEnabled(QWizard* wizard) {
-    QAbstractButton* next = wizard->button(wizard->currentPage()->isCommitPage() ? QWizard::CommitButton : QWizard::NextButton);
-    return next->isEnabled() && next->isVisible();
+    SimWindowTest::SetUp();
   }
 
   // Captures one view (the simulator places the target) and accepts it.
@@ -99,8 +76,6 @@ class CalibrationWizardTest : public ::testing::Test {
 
   static core::Calibration* truth_;
   QTemporaryDir dir_;
-  std::unique_ptr<MainWindow> window_;
-  RigState state_;
 };
 
 core::Calibration* CalibrationWizardTest::truth_ = nullptr;

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/ui/pixel_census.h"
+#include "tests/ui/sim_window_fixture.h"
 #include "tests/ui/wait_for.h"
 #include "ui/calibration/check_calibration_wizard.h"
 #include "ui/main_window.h"
@@ -26,32 +27,7 @@ namespace {
 
 using namespace colorscan::ui::test;
 
-class CheckWizardTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    window_ = std::make_unique<MainWindow>(MainWindowOptions{.rig_spec = "sim"});
-    QObject::connect(window_->controller(), &RigController::stateChanged, window_.get(),
-                     [this](const RigState& state) { state_ = state; });
-    window_->show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
-    ASSERT_TRUE(WaitFor([this] { return state_.open; }, 60000)) << "the simulated rig did not open";
-  }
-
-  template <typename T>
-  T* Find(QWidget* parent, const char* name) {
-    T* found = parent->findChild<T*>(QString::fromLatin1(name));
-    EXPECT_NE(found, nullptr) << name;
-    return found;
-  }
-
-  bool NextEnabled(QWizard* wizard) {
-    QAbstractButton* next = wizard->button(QWizard::NextButton);
-    return next->isEnabled() && next->isVisible();
-  }
-
-  std::unique_ptr<MainWindow> window_;
-  RigState state_;
-};
+class CheckWizardTest : public SimWindowTest {};
 
 TEST_F(CheckWizardTest, TheCheckPageScansTheSphereBarAndShowsTheFigures) {
   auto* action = window_->findChild<QAction*>("calibrate_check_action");
