@@ -39,6 +39,10 @@ colorscan_library(colorscan_ui
   calibration/camera_calibration_wizard.h
   calibration/check_calibration_wizard.cc
   calibration/check_calibration_wizard.h
+  calibration/color_calibration_wizard.cc
+  calibration/color_calibration_wizard.h
+  calibration/color_chart_view.cc
+  calibration/color_chart_view.h
   calibration/laser_calibration_wizard.cc
   calibration/laser_calibration_wizard.h
   calibration/save_calibration_page.cc
@@ -61,6 +65,8 @@ colorscan_library(colorscan_ui
   rig/calibration_session.h
   rig/check_session.cc
   rig/check_session.h
+  rig/color_session.cc
+  rig/color_session.h
   rig/device_tap.cc
   rig/device_tap.h
   rig/live_picture.cc

@@ -25,6 +25,7 @@
 #include "ui/panels/view_panel.h"
 #include "ui/rig/calibration_session.h"
 #include "ui/rig/check_session.h"
+#include "ui/rig/color_session.h"
 #include "ui/rig/rig_controller.h"
 #include "ui/viewport/lasso_tool.h"
 #include "ui/viewport/measure_tool.h"
@@ -128,6 +129,7 @@ MainWindow::~MainWindow() {
   rig_thread_->wait();
   delete calibration_session_;
   delete check_session_;
+  delete color_session_;
   delete controller_;
   measure_tool_->SetEnabled(false);
   lasso_tool_->SetEnabled(false);

@@ -30,6 +30,8 @@ class CalibrationSession;
 class CameraCalibrationWizard;
 class CheckCalibrationWizard;
 class CheckSession;
+class ColorCalibrationWizard;
+class ColorSession;
 class CameraViewPanel;
 class LaserCalibrationWizard;
 class LassoTool;
@@ -89,6 +91,8 @@ class MainWindow : public QMainWindow {
   CalibrationSession* calibration_session() const { return calibration_session_; }
   // The calibration check on a known artifact (Calibrate > Check calibration), likewise.
   CheckCalibrationWizard* OpenCheckWizard();
+  // The color chart (Calibrate > Color), on any rig: a capture or a photograph of the chart.
+  ColorCalibrationWizard* OpenColorWizard();
 
   VtkViewport* viewport() const { return viewport_; }
   const CloudView& cloud_view() const { return *cloud_view_; }
@@ -155,6 +159,8 @@ class MainWindow : public QMainWindow {
   QPointer<LaserCalibrationWizard> laser_wizard_;     // likewise
   CheckSession* check_session_ = nullptr;             // lives in rig_thread_, deleted after it ends
   QPointer<CheckCalibrationWizard> check_wizard_;     // while open (deletes itself on close)
+  ColorSession* color_session_ = nullptr;             // lives in rig_thread_, deleted after it ends
+  QPointer<ColorCalibrationWizard> color_wizard_;     // while open (deletes itself on close)
   bool rig_simulated_ = false;
   RigPanel* rig_panel_ = nullptr;
   ScanPanel* scan_panel_ = nullptr;

@@ -11,10 +11,12 @@
 
 #include "ui/calibration/camera_calibration_wizard.h"
 #include "ui/calibration/check_calibration_wizard.h"
+#include "ui/calibration/color_calibration_wizard.h"
 #include "ui/calibration/laser_calibration_wizard.h"
 #include "ui/main_window.h"
 #include "ui/rig/calibration_session.h"
 #include "ui/rig/check_session.h"
+#include "ui/rig/color_session.h"
 #include "ui/rig/rig_controller.h"
 
 namespace colorscan::ui {
@@ -29,6 +31,11 @@ void MainWindow::CreateCalibrationSession() {
   calibration_session_->moveToThread(rig_thread_);
   check_session_ = new CheckSession(controller_);
   check_session_->moveToThread(rig_thread_);
+  color_session_ = new ColorSession(controller_);
+  color_session_->moveToThread(rig_thread_);
+  connect(color_session_, &ColorSession::saved, this, [this](const QString&, const QString& path) {
+    statusBar()->showMessage(tr("Color calibration saved to %1; scans on this rig use its colors from now on").arg(path));
+  });
   connect(controller_, &RigController::stateChanged, this,
           [this](const RigState& state) { rig_simulated_ = state.simulated; });
   connect(calibration_session_, &CalibrationSession::saved, this, [this](const QString& which, const QString& path) {
@@ -49,6 +56,9 @@ void MainWindow::CreateCalibrationMenu(QToolBar* toolbar) {
   QAction* check = menu->addAction(tr("C&heck calibration..."), this, [this] { OpenCheckWizard(); });
   check->setObjectName(QStringLiteral("calibrate_check_action"));
   check->setToolTip(tr("Scan a sphere bar or a flat plate and report the VDI/VDE 2634-2 figures"));
+  QAction* color = menu->addAction(tr("C&olor chart..."), this, [this] { OpenColorWizard(); });
+  color->setObjectName(QStringLiteral("calibrate_color_action"));
+  color->setToolTip(tr("White balance and color matrix from the 24-patch chart (camera picture or photograph)"));
   toolbar->addSeparator();
   toolbar->addAction(camera);
   toolbar->addAction(laser);
@@ -62,6 +72,18 @@ CheckCalibrationWizard* MainWindow::OpenCheckWizard() {
   check_wizard_->show();
   check_wizard_->raise();
   return check_wizard_;
+}
+
+ColorCalibrationWizard* MainWindow::OpenColorWizard() {
+  if (color_wizard_ == nullptr) {
+    const ColorWizardSettings settings{.simulated = rig_simulated_,
+                                       .default_path = DefaultCalibrationPath(QStringLiteral("colorscan-calibration.json"))};
+    color_wizard_ = new ColorCalibrationWizard(color_session_, settings, this);
+    color_wizard_->setAttribute(Qt::WA_DeleteOnClose);
+  }
+  color_wizard_->show();
+  color_wizard_->raise();
+  return color_wizard_;
 }
 
 CameraCalibrationWizard* MainWindow::OpenCameraWizard(int min_views) {

@@ -74,3 +74,10 @@ target_link_libraries(test_ui_check PRIVATE colorscan_ui colorscan_app colorscan
 colorscan_warnings(test_ui_check)
 add_test(NAME test_ui_check COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_check>)
 set_tests_properties(test_ui_check PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK xvfb)
+
+# The color chart wizard on the simulated rig (its own executable and ctest test).
+add_executable(test_ui_color pixel_census.cc pixel_census.h sim_window_fixture.h test_color_wizard.cc test_main.cc wait_for.h)
+target_link_libraries(test_ui_color PRIVATE colorscan_ui colorscan_app colorscan_hardware colorscan_core Qt6::Test GTest::gtest)
+colorscan_warnings(test_ui_color)
+add_test(NAME test_ui_color COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_color>)
+set_tests_properties(test_ui_color PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK xvfb)

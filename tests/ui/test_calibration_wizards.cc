@@ -219,10 +219,6 @@ TEST_F(CalibrationWizardTest, LaserWizardCancelsWithTheLaserOffThenSweepsFitsAnd
       << wizard->save_page()->status_text().toStdString();
   const core::Calibration saved = core::ReadCalibration(Local(path));
   ASSERT_FALSE(saved.laser.empty());
-  // On the simulated rig the save also measured the color chart: the file holds its matrix,
-  // near the simulator's true one.
-  EXPECT_LT((saved.color.ccm - truth_->color.ccm).cwiseAbs().maxCoeff(), 0.02) << saved.color.ccm;
-  EXPECT_FALSE(saved.color.ccm.isIdentity(0.02));
   // The plane of the sweep's middle step, against the simulator's (same world frame: the
   // target's home place).
   const int middle = state_.first_step + state_.step_count / 2;

@@ -12,13 +12,12 @@ const QColor kBadBar(220, 40, 40);
 const QColor kPlaneA(40, 220, 60);
 const QColor kPlaneB(60, 160, 255);
 
-// The picture fitted into `area`, keeping its aspect ratio.
+}  // namespace
+
 QRectF FittedRect(QSizeF picture, const QRectF& area) {
   const QSizeF scaled = picture.scaled(area.size(), Qt::KeepAspectRatio);
   return {area.center() - QPointF(scaled.width() / 2, scaled.height() / 2), scaled};
 }
-
-}  // namespace
 
 ResidualChart::ResidualChart(QWidget* parent) : QWidget(parent) { setMinimumHeight(120); }
 

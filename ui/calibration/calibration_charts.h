@@ -5,6 +5,7 @@
 
 #include <QImage>
 #include <QPointF>
+#include <QRectF>
 #include <QString>
 #include <QVector>
 #include <QWidget>
@@ -13,6 +14,9 @@ namespace colorscan::ui {
 
 // The style of a message that says what went wrong or what is bad.
 inline constexpr char kBadTextStyle[] = "color: #c00000;";
+
+// A picture of size `picture` fitted into `area`, keeping its aspect ratio, centred.
+QRectF FittedRect(QSizeF picture, const QRectF& area);
 
 struct ChartBar {
   QString name;

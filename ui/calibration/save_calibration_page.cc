@@ -16,10 +16,14 @@ namespace colorscan::ui {
 SaveCalibrationPage::SaveCalibrationPage(const QString& which, const QString& default_path, QWidget* parent)
     : QWizardPage(parent), which_(which) {
   setTitle(tr("Save the calibration"));
-  setSubTitle(which == QLatin1String("camera")
-                  ? tr("The file is written whole or not at all. The laser wizard goes on from it.")
-                  : tr("The file (camera and laser) is written whole or not at all; scans on this rig use it "
-                       "from now on."));
+  if (which == QLatin1String("color"))
+    setSubTitle(tr("The rig's calibration with the chart's white balance and color matrix is written whole or not "
+                   "at all; scans on this rig use it from now on."));
+  else
+    setSubTitle(which == QLatin1String("camera")
+                    ? tr("The file is written whole or not at all. The laser wizard goes on from it.")
+                    : tr("The file (camera and laser) is written whole or not at all; scans on this rig use it "
+                         "from now on."));
   path_ = new QLineEdit(default_path, this);
   path_->setObjectName(QStringLiteral("calibration_path"));
   auto* browse = new QPushButton(tr("Browse..."), this);

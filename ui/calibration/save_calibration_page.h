@@ -18,7 +18,7 @@ class SaveCalibrationPage : public QWizardPage {
   Q_OBJECT
 
  public:
-  // `which`: "camera" or "laser", as CalibrationSession::saved() names it.
+  // `which`: "camera" or "laser", as CalibrationSession::saved() names it, or "color" (ColorSession).
   SaveCalibrationPage(const QString& which, const QString& default_path, QWidget* parent = nullptr);
 
   void SetPath(const QString& path);

@@ -5,12 +5,10 @@
 #include <QFile>
 
 #include "app/calibration/calibration_report.h"
-#include "app/calibration/color_calibration.h"
 #include "app/calibration/camera_wizard.h"
 #include "app/calibration/laser_wizard.h"
 #include "app/calibration/sim_target_views.h"
 #include "core/calibration/calibration.h"
-#include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
@@ -244,13 +242,8 @@ void CalibrationSession::SweepLaser() {
 
 void CalibrationSession::SaveLaser(const QString& path) {
   Try(tr("Save laser calibration"), [&] {
-    core::Calibration calibration = Laser().Save("");
-    // On a simulated rig the simulator holds up the 24-patch chart, as `calibrate color --rig
-    // sim` and the demo do, so the rig's colours are corrected (docs/calibration.md, "Color"); a
-    // real rig's chart photograph goes through `calibrate color --image`.
-    hw::Rig& rig = StartedRig();
-    if (rig.simulation) app::CalibrateColorOnSim(rig, core::ColorChartByName("colorchecker24"), {}, &calibration);
-    core::WriteCalibration(Local(path), calibration);
+    // The colors come from the chart's own wizard (Calibrate > Color chart), on any rig.
+    const core::Calibration calibration = Laser().Save(Local(path));
     controller_->UseCalibration(calibration, Local(path));
     emit saved(QStringLiteral("laser"), path);
   });
