@@ -38,3 +38,5 @@ target_sources(colorscan_app PRIVATE scan/laser_exposure_control.cc)
 target_sources(colorscan_app PRIVATE calibration/artifact_check.cc)
 # Camera calibration on a planar board on the simulated rig (issue 3).
 target_sources(colorscan_app PRIVATE calibration/sim_planar_views.cc)
+# The turntable: its axis calibrated, its angles seeding the merge (issues 3 and 5).
+target_sources(colorscan_app PRIVATE calibration/turntable_calibration.cc merge/turntable_project_seed.cc)

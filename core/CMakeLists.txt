@@ -137,3 +137,7 @@ target_sources(colorscan_core PRIVATE
   ${PLANAR_TARGET_INCS})
 # cv::aruco (libopencv-contrib-dev) for ChArUco boards, features2d for the circle grid's blobs.
 target_link_libraries(colorscan_core PRIVATE opencv_aruco opencv_features2d)
+# The turntable's axis: its fit from target views and the calibration file's block (issue 3 item 8),
+# and the merge's seeds from its angles (issue 5 item 5).
+target_sources(colorscan_core PRIVATE calibration/turntable_axis.cc calibration/turntable_fit.cc
+               registration/turntable_seed.cc)

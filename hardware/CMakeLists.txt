@@ -59,3 +59,5 @@ install(TARGETS colorscan-fake-camera RUNTIME DESTINATION bin)
 target_sources(colorscan_hardware PRIVATE logging_devices.cc library_versions.cc)
 # Planar calibration boards in the simulated rig (issue 3).
 target_sources(colorscan_hardware PRIVATE sim/sim_planar_target.cc)
+# The simulated turntable (issues 3 and 5: its axis calibrated, its angles seeding the merge).
+target_sources(colorscan_hardware PRIVATE sim/sim_turntable.cc)

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/common/errors.h"
@@ -78,6 +79,12 @@ class ObjectPositioner {
  public:
   virtual ~ObjectPositioner() = default;
   virtual void PlaceForFrame(int frame_index) = 0;
+  // A turntable: the step it was last sent to (each frame's manifest records it, so the merge
+  // can seed the frames' poses from the calibrated axis); none when the operator turns the object.
+  virtual std::optional<int> TurntableStep() const { return std::nullopt; }
+  virtual int TurntableStepsPerFrame() const { return 0; }
+  // A turntable: turns to `step` and returns true (`calibrate turntable`); false without one.
+  virtual bool TurnTo(int /*step*/) { return false; }
 };
 
 }  // namespace colorscan::hw

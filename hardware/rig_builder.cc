@@ -23,6 +23,12 @@ class TurntablePositioner final : public ObjectPositioner {
   TurntablePositioner(std::unique_ptr<gpio::GpioStepper> stepper, int steps_per_frame)
       : stepper_(std::move(stepper)), steps_per_frame_(steps_per_frame) {}
   void PlaceForFrame(int frame_index) override { stepper_->MoveTo(frame_index * steps_per_frame_); }
+  std::optional<int> TurntableStep() const override { return stepper_->CurrentStep(); }
+  int TurntableStepsPerFrame() const override { return steps_per_frame_; }
+  bool TurnTo(int step) override {
+    stepper_->MoveTo(step);
+    return true;
+  }
 
  private:
   std::unique_ptr<gpio::GpioStepper> stepper_;

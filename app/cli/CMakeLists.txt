@@ -22,3 +22,5 @@ colorscan_warnings(colorscan-cli)
 install(TARGETS colorscan-cli RUNTIME DESTINATION bin)
 # `colorscan-cli check` (the calibration check on an artifact, docs/calibration.md).
 target_sources(colorscan-cli PRIVATE check_command.cc)
+# `colorscan-cli calibrate turntable` (issue 3 item 8, docs/calibration.md).
+target_sources(colorscan-cli PRIVATE calibrate_turntable_command.cc)

@@ -169,6 +169,7 @@ void AddCalibrateCommand(CLI::App& app, Runner& run) {
   laser->callback([args, &run] { run = [args] { return RunLaser(*args); }; });
   AddCalibrateColorCommand(*calibrate, run);
   AddOpenCvYamlCommands(*calibrate, run);
+  AddCalibrateTurntableCommand(*calibrate, run);
 }
 
 }  // namespace colorscan::app::cli

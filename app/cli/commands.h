@@ -19,6 +19,7 @@ void AddRigCommand(CLI::App& app, Runner& run);  // rig check
 void AddCalibrateCommand(CLI::App& app, Runner& run);
 void AddCalibrateColorCommand(CLI::App& calibrate, Runner& run);  // calibrate color, on `calibrate`
 void AddOpenCvYamlCommands(CLI::App& calibrate, Runner& run);  // calibrate export-opencv|import-opencv
+void AddCalibrateTurntableCommand(CLI::App& calibrate, Runner& run);  // calibrate turntable, on `calibrate`
 void AddMergeCommand(CLI::App& app, Runner& run);
 void AddSupportBundleCommand(CLI::App& app, Runner& run);
 void AddCheckCommand(CLI::App& app, Runner& run);  // the calibration check (artifacts)

@@ -47,6 +47,7 @@ int RunMergeCommand(const MergeArguments& a) {
     std::cout << "mesh " << r.mesh_faces << " triangles (" << r.mesh_report.holes_filled << " hole(s) filled, "
               << r.mesh_report.holes_left << " left open) -> " << r.mesh_path << "\n";
   if (!r.registration.message.empty()) std::cerr << "colorscan-cli: " << r.registration.message << "\n";
+  if (!r.registration.turntable_warning.empty()) std::cerr << "colorscan-cli: " << r.registration.turntable_warning << "\n";
   return 0;
 }
 

@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/merge/turntable_project_seed.h"
 #include "app/project/project.h"
+#include "core/log/session_log.h"
 #include "core/calibration/calibration_file.h"
 #include "core/common/errors.h"
 #include "core/io/atomic_file.h"
@@ -77,6 +79,10 @@ void WriteRegistrationJson(const std::string& path, const MergeResult& r) {
     root["support_plane"] = {p.x(), p.y(), p.z(), p.w()};
   }
   if (!r.registration.message.empty()) root["message"] = r.registration.message;
+  if (!r.registration.turntable_warning.empty()) root["turntable_warning"] = r.registration.turntable_warning;
+  int seeded = 0;
+  for (const auto& p : r.registration.pairs) seeded += p.seeded;
+  if (seeded > 0) root["turntable_seeded_pairs"] = seeded;
   core::WriteFileAtomically(path, root.dump(2) + "\n");
 }
 
@@ -120,9 +126,12 @@ MergeResult RunMerge(const MergeOptions& options, core::Progress& progress) {
 
   core::FrameRegistrationOptions registration = options.registration;
   if (camera) registration.viewpoint_mm = camera->cast<float>();
+  if (options.use_turntable && !manifest.calibration_file.empty())
+    registration.turntable = TurntableSeedOfProject(options.project_dir + "/" + manifest.calibration_file, records);
   const auto register_start = Clock::now();
   result.registration = core::RegisterFrames(frames, result.frame_files, registration, progress);
   result.seconds_register = SecondsSince(register_start);
+  if (!result.registration.turntable_warning.empty()) core::log::Warn("merge: " + result.registration.turntable_warning);
   if (result.registration.cancelled) return result.cancelled = true, result;
   result.camera_centre_mm = camera;
   LeaveForPlacingByHand(options.place_by_hand, &result);

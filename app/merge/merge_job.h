@@ -38,6 +38,8 @@ struct MergeOptions {
   // unplaced for the user to align by hand (app/merge/manual_alignment.h), e.g. a frame the
   // merge placed wrongly. Frame 0 of the merge defines the model frame and cannot be one.
   std::vector<int> place_by_hand;
+  // Seed the poses from the turntable (turntable_project_seed.h) where the project allows it.
+  bool use_turntable = true;
 };
 
 struct MergeResult {

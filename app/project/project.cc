@@ -120,6 +120,7 @@ void WriteManifest(const std::string& project_dir, const ProjectManifest& manife
                       {"laser_exposure_us", f.laser_exposure_us},
                       {"scan_seconds", f.scan_seconds}});
     if (!f.raw_file.empty()) frames.back()["raw"] = f.raw_file;
+    if (f.turntable_step) frames.back()["turntable_step"] = *f.turntable_step;
   }
   const ScanPlan& p = manifest.plan;
   const Json plan = {{"frames", p.frames}, {"step_stride", p.step_stride}, {"seed", p.seed}, {"object", p.object},
@@ -168,6 +169,8 @@ ProjectManifest ReadManifest(const std::string& project_dir) {
     if (fr.contains("laser_exposure_us")) r.laser_exposure_us = f.Number(fr["laser_exposure_us"], at + ".laser_exposure_us");
     if (fr.contains("scan_seconds")) r.scan_seconds = f.Number(fr["scan_seconds"], at + ".scan_seconds");
     if (fr.contains("raw")) r.raw_file = f.String(fr["raw"], at + ".raw");
+    if (fr.contains("turntable_step"))
+      r.turntable_step = f.Integer(fr["turntable_step"], at + ".turntable_step", -2000000000, 2000000000);
     m.frames.push_back(r);
   }
   return m;

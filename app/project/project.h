@@ -5,6 +5,7 @@
 // completed.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct FrameRecord {
   double laser_exposure_us = 0;  // the laser pictures' mean (auto/multi vary it; multi: the base pictures)
   double scan_seconds = 0;
   std::string raw_file;         // relative; "" when the raw pictures were not kept
+  // On a rig with a turntable: the step it was sent to for this frame ("turntable_step"; an
+  // optional field, older readers merge by features alone).
+  std::optional<int> turntable_step;
 };
 
 struct ProjectManifest {

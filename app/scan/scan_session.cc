@@ -201,6 +201,7 @@ bool ScanAndSaveFrame(hw::Rig& rig, const core::Calibration& calibration, const 
   record.points = cloud.size();
   record.first_step = rig.sweep.first_step;
   record.step_count = rig.sweep.step_count;
+  record.turntable_step = rig.positioner->TurntableStep();
   exposures.Record(record, rig.camera->ExposureUs());
   record.scan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest.frames.push_back(record);

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/calibration/turntable_axis.h"
 #include "core/camera/camera_model.h"
 
 namespace colorscan::core {
@@ -73,6 +74,8 @@ struct Calibration {
   // pictures (color and target), in pixels: a laser picture's pixel p saw what the open camera
   // sees at p - filter_shift_px. Triangulation and coloring undo it.
   Eigen::Vector2d filter_shift_px = Eigen::Vector2d::Zero();
+  // Where a turntable is fitted and calibrated: its axis (version 3, `calibrate turntable`).
+  std::optional<TurntableAxis> turntable;
 
   // M = K [R | t] of the paper's Eq. (1): lambda (u, v, 1)^T = M (x_w, y_w, z_w, 1)^T, for
   // undistorted pixels.

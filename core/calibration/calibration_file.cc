@@ -103,6 +103,32 @@ LaserCalibration ParseLaser(const Fields& f, const Json& laser) {
   return l;
 }
 
+// Version 3: the optional `turntable` block (calibrate turntable, docs/calibration.md).
+TurntableAxis ParseTurntable(const Fields& f, const Json& t) {
+  TurntableAxis a;
+  const auto p = f.Numbers(f.Get(t, "axis_point_mm", "turntable"), "turntable.axis_point_mm", 3);
+  const auto d = f.Numbers(f.Get(t, "axis_dir", "turntable"), "turntable.axis_dir", 3);
+  a.axis_point_mm = {p[0], p[1], p[2]};
+  a.axis_dir = {d[0], d[1], d[2]};
+  if (std::abs(a.axis_dir.norm() - 1.0) > 1e-6) f.Fail("turntable.axis_dir", "a unit direction [x, y, z]");
+  a.deg_per_step = f.Number(f.Get(t, "deg_per_step", "turntable"), "turntable.deg_per_step");
+  if (!(std::abs(a.deg_per_step) > 1e-7 && std::abs(a.deg_per_step) < 90))
+    f.Fail("turntable.deg_per_step", "a non-zero angle per motor step below 90 (degrees)");
+  a.rms_mm = f.NumberIn(f.Get(t, "rms_mm", "turntable"), "turntable.rms_mm", 0, 1e3);
+  if (t.contains("axis_dir_sd_deg")) a.axis_dir_sd_deg = f.NumberIn(t["axis_dir_sd_deg"], "turntable.axis_dir_sd_deg", 0, 180);
+  if (t.contains("axis_point_sd_mm")) a.axis_point_sd_mm = f.NumberIn(t["axis_point_sd_mm"], "turntable.axis_point_sd_mm", 0, 1e4);
+  if (t.contains("deg_per_step_sd")) a.deg_per_step_sd = f.NumberIn(t["deg_per_step_sd"], "turntable.deg_per_step_sd", 0, 90);
+  if (t.contains("views")) a.views = f.Integer(t["views"], "turntable.views", 0, 100000);
+  return a;
+}
+
+Json TurntableJson(const TurntableAxis& a) {
+  return {{"axis_point_mm", {a.axis_point_mm.x(), a.axis_point_mm.y(), a.axis_point_mm.z()}},
+          {"axis_dir", {a.axis_dir.x(), a.axis_dir.y(), a.axis_dir.z()}},
+          {"deg_per_step", a.deg_per_step}, {"rms_mm", a.rms_mm}, {"axis_dir_sd_deg", a.axis_dir_sd_deg},
+          {"axis_point_sd_mm", a.axis_point_sd_mm}, {"deg_per_step_sd", a.deg_per_step_sd}, {"views", a.views}};
+}
+
 Json PlaneJson(const Eigen::Vector4d& v) { return Json::array({v[0], v[1], v[2], v[3]}); }
 Json VectorJson(const Eigen::Vector3d& v) { return Json::array({v[0], v[1], v[2]}); }
 
@@ -114,9 +140,9 @@ Calibration ParseCalibration(const std::string& json_text, const std::string& so
   const Json& format = f.Get(root, "format", "");
   if (format != "colorscan-calibration") f.Fail("format", "\"colorscan-calibration\"");
   const double version = f.Number(f.Get(root, "version", ""), "version");
-  if (version > 2)
-    f.Fail("version", "1 or 2 (the file is version " + Json(version).dump() + ", written by a newer colorscan; this one reads versions 1 and 2)");
-  if (version != 1 && version != 2) f.Fail("version", "1 or 2 (this colorscan reads calibration versions 1 and 2)");
+  if (version > 3)
+    f.Fail("version", "1 to 3 (the file is version " + Json(version).dump() + ", written by a newer colorscan; this one reads versions 1 to 3)");
+  if (version != 1 && version != 2 && version != 3) f.Fail("version", "1, 2 or 3 (this colorscan reads calibration versions 1 to 3)");
 
   Calibration cal;
   const Json& camera = f.Get(root, "camera", "");
@@ -127,6 +153,8 @@ Calibration ParseCalibration(const std::string& json_text, const std::string& so
   // A camera-only calibration (before `calibrate laser`) has no laser section.
   if (root.contains("laser")) cal.laser = ParseLaser(f, root["laser"]);
   if (root.contains("filter_shift_px")) cal.filter_shift_px = ParseFilterShift(f, root["filter_shift_px"]);
+  if (root.contains("turntable") && version < 3) f.Fail("version", "3 for a file with turntable");
+  if (root.contains("turntable")) cal.turntable = ParseTurntable(f, root["turntable"]);
   if (version < 2 && (root.contains("filter_shift_px") || (cal.laser.rotating && cal.laser.rotating->microsteps_per_full_step)))
     f.Fail("version", "2 for a file with filter_shift_px or laser.rotating.microstep_correction");
   if (root.contains("color")) {
@@ -183,6 +211,8 @@ std::string CalibrationToJson(const Calibration& cal) {
   const bool corrected = cal.laser.rotating && cal.laser.rotating->microsteps_per_full_step > 0;
   if (!cal.filter_shift_px.isZero() || corrected || !cal.color.ccm.isIdentity(0)) root["version"] = 2;
   if (!cal.filter_shift_px.isZero()) root["filter_shift_px"] = {cal.filter_shift_px.x(), cal.filter_shift_px.y()};
+  // Version 3 only with a turntable block (a version-2 reader would drop it unseen).
+  if (cal.turntable) root["version"] = 3, root["turntable"] = TurntableJson(*cal.turntable);
   return root.dump(2) + "\n";
 }
 

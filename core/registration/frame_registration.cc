@@ -142,6 +142,9 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
                                        const FrameRegistrationOptions& o, Progress& progress) {
   if (const std::string bad = o.Validate(); !bad.empty()) throw InputError("registration options: " + bad);
   if (frames.empty()) throw InputError("registration: no frames to register");
+  if (o.turntable && o.turntable->model_from_frame.size() != frames.size())
+    throw InputError("registration: the turntable seed has " + std::to_string(o.turntable->model_from_frame.size()) +
+                     " poses for " + std::to_string(frames.size()) + " frames");
   const int n = int(frames.size());
   FrameRegistrationResult result;
   std::vector<PointCloud> objects = frames;
@@ -182,14 +185,23 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     if (progress.IsCancelRequested()) continue;
     PairReport& p = result.pairs[k];
     const PreparedFrame &target = prepared[p.i], &source = prepared[p.j];
-    const GlobalAlignment g = AlignGlobally(source.coarse->cloud, source.features, target.coarse->cloud, target.features,
-                                            target.coarse->tree, o.global);
-    p.matches = g.matches, p.inliers = g.inliers;
     IcpResult icp;
-    // A sample that overlaps little is no pair worth refining (most pairs of a scan around an
-    // object see different sides).
-    const bool worth = g.found && g.fitness >= 0.5 * o.min_overlap;
-    if (worth) icp = RefineIcpPrepared(source.target_ptrs, target.target_ptrs, g.target_from_source, pair_icp);
+    bool worth = false;
+    // A turntable's seed first (turntable_seed.h); the features where it does not hold.
+    if (const auto seed = PairSeed(o.turntable, p.i, p.j)) {
+      icp = RefineIcpPrepared(source.target_ptrs, target.target_ptrs, *seed, pair_icp);
+      worth = p.seeded =
+          icp.fitness >= o.min_overlap && SeedHeld(*seed, icp.target_from_source, target.coarse->cloud, *o.turntable);
+    }
+    if (!worth) {
+      const GlobalAlignment g = AlignGlobally(source.coarse->cloud, source.features, target.coarse->cloud,
+                                              target.features, target.coarse->tree, o.global);
+      p.matches = g.matches, p.inliers = g.inliers;
+      // A sample that overlaps little is no pair worth refining (most pairs of a scan around an
+      // object see different sides).
+      worth = g.found && g.fitness >= 0.5 * o.min_overlap;
+      if (worth) icp = RefineIcpPrepared(source.target_ptrs, target.target_ptrs, g.target_from_source, pair_icp);
+    }
     const double agreement = worth ? ColorAgreement(source, target, icp.target_from_source, o) : 0.0;
     std::lock_guard guard(lock);
     p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms, p.color_agreement = agreement;
@@ -227,7 +239,10 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     std::vector<bool> connected;
     const auto initial = SpanningTreePoses(n, edges, weights, graph_options.anchor, &connected);
     if (o.on_poses) o.on_poses({"initial alignment", &objects, initial, connected});
-    return OptimizePoseGraph(initial, &edges, graph_options);
+    std::vector<std::pair<int, int>> held;  // consecutive frames whose turntable seed held: priors
+    for (const PairReport& p : result.pairs)
+      if (p.seeded && p.accepted && p.j == p.i + 1) held.push_back({p.i, p.j});
+    return OptimizeWithTurntablePriors(initial, &edges, graph_options, o.turntable, held);
   };
   progress.Report("pose graph", 0, 1);
   result.graph = solve();
@@ -253,6 +268,12 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     if (!result.registered[f]) missing += (missing.empty() ? "" : ", ") + (f < int(names.size()) ? names[f] : std::to_string(f));
   }
   if (!missing.empty()) result.message = "not registered (no reliable overlap with the others): " + missing;
+  if (o.turntable) {
+    std::vector<std::pair<int, int>> held;
+    for (const PairReport& p : result.pairs)
+      if (p.seeded && p.accepted) held.push_back({p.i, p.j});
+    result.turntable_warning = TurntableSeedWarning(n, held);
+  }
   result.objects = std::move(objects);
   progress.Report("registered", 1, 1);
   return result;

@@ -19,6 +19,7 @@
 #include "core/registration/icp.h"
 #include "core/registration/pose_graph.h"
 #include "core/registration/support_removal.h"
+#include "core/registration/turntable_seed.h"
 
 namespace colorscan::core {
 
@@ -60,6 +61,9 @@ struct FrameRegistrationOptions {
   // alignments give a spanning tree, and after every step of the pose graph. It should return
   // quickly (a live view keeps the latest and draws it on its own thread).
   std::function<void(const PoseEstimate&)> on_poses;
+  // A calibrated turntable's prediction of every frame's pose (turntable_seed.h): pairs start
+  // ICP from it, features only where it does not hold.
+  std::optional<TurntableSeed> turntable;
   std::string Validate() const;        // empty when valid, else names the bad field
 };
 
@@ -70,6 +74,7 @@ struct PairReport {
   double color_agreement = 1;          // NeighbourhoodColorAgreement (1 without colors)
   double color_agreement_limit = 0;    // what this pair needed (min_edge_color_agreement, relaxed)
   bool accepted = false, kept = false;
+  bool seeded = false;                 // ICP started from the turntable's seed, and the seed held
   Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();  // the ICP result
 };
 
@@ -85,6 +90,7 @@ struct FrameRegistrationResult {
   double seconds_support = 0, seconds_features = 0, seconds_pairs = 0, seconds_graph = 0;
   bool cancelled = false;
   std::string message;                              // names frames that did not register
+  std::string turntable_warning;                    // seeds given but not holding (turntable_seed.h)
 };
 
 // `frames` are in one common frame (the rig's world frame), `names` one per frame for

@@ -79,7 +79,22 @@ class SimStepper final : public Stepper {
 class SimPositioner final : public ObjectPositioner {
  public:
   explicit SimPositioner(std::shared_ptr<SimWorld> world) : world_(std::move(world)) {}
-  void PlaceForFrame(int frame_index) override { world_->PlaceObjectForFrame(frame_index); }
+  void PlaceForFrame(int frame_index) override {
+    if (world_->rig().turntable) TurnTo(frame_index * world_->rig().turntable->steps_per_frame);
+    world_->PlaceObjectForFrame(frame_index);
+  }
+  std::optional<int> TurntableStep() const override {
+    if (!world_->rig().turntable) return std::nullopt;
+    return world_->turntable_step();
+  }
+  int TurntableStepsPerFrame() const override {
+    return world_->rig().turntable ? world_->rig().turntable->steps_per_frame : 0;
+  }
+  bool TurnTo(int step) override {
+    if (!world_->rig().turntable) return false;
+    world_->SetTurntableStep(step);
+    return true;
+  }
 
  private:
   std::shared_ptr<SimWorld> world_;

@@ -81,6 +81,8 @@ SimRigSpec ParseSimRigSpec(const std::string& spec) {
     const std::string option = rest.substr(0, colon);
     if (IsBuiltinObject(option)) {
       parsed.base += ":" + option;  // another built-in object: part of the rig, kept on resume
+    } else if (option == "turntable") {
+      parsed.base += ":turntable";  // the simulated turntable (sim_turntable.h): part of the rig
     } else if (option.rfind("faults=", 0) == 0) {
       for (const SimFault& f : ParseFaultList(option.substr(7), spec)) parsed.faults.push_back(f);
     } else {

@@ -149,7 +149,8 @@ SimRigConfig Parse(const std::string& text, const std::string& source, SimRigCon
   const JsonFields f(source);
   const Json root = f.Parse(text);
   CheckKnownKeys(f, root, "(top level)",
-                 {"format", "version", "name", "comment", "camera", "laser", "stepper", "filter", "scene", "effects"});
+                 {"format", "version", "name", "comment", "camera", "laser", "stepper", "filter", "scene", "effects",
+                  "turntable"});
   if (f.String(f.Get(root, "format", ""), "format") != "colorscan-rig") f.Fail("format", "\"colorscan-rig\"");
   if (f.Integer(f.Get(root, "version", ""), "version", 0, 1000) != 1) f.Fail("version", "1");
   if (root.contains("name")) rig.name = f.String(root["name"], "name");
@@ -157,6 +158,10 @@ SimRigConfig Parse(const std::string& text, const std::string& source, SimRigCon
   if (root.contains("laser")) ParseLaser(f, root["laser"], rig.laser);
   if (root.contains("stepper")) ParseStepper(f, root["stepper"], rig.stepper);
   if (root.contains("filter")) ParseFilter(f, root["filter"], rig.filter);
+  if (root.contains("turntable")) {
+    CheckBackend(f, root["turntable"], "turntable");
+    rig.turntable = ParseSimTurntable(f, root["turntable"]);
+  }
   if (root.contains("scene")) {
     const Json& s = root["scene"];
     CheckKnownKeys(f, s, "scene", {"ambient_background", "support", "object"});
@@ -272,6 +277,14 @@ const char* DefaultSimRigJson() { return kDefaultRigJson; }
 
 SimRigConfig SimRigByName(const std::string& name) {
   SimRigConfig rig = DefaultSimRig();
+  // ":turntable" anywhere after "sim": the same rig with its object on the simulated turntable.
+  if (const std::size_t at = name.find(":turntable");
+      at != std::string::npos && (at + 10 == name.size() || name[at + 10] == ':')) {
+    rig = SimRigByName(name.substr(0, at) + name.substr(at + 10));
+    rig.turntable = DefaultSimTurntable();
+    rig.name += "-turntable";
+    return rig;
+  }
   if (name == "sim") return rig;
   if (name == "sim:ideal") {
     rig.name = "sim-ideal";

@@ -3,9 +3,11 @@
 // and the exact geometry that follows from them: the true calibration of the simulator.
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "core/calibration/calibration.h"
+#include "hardware/sim/sim_turntable.h"
 
 namespace colorscan::hw::sim {
 
@@ -89,6 +91,8 @@ struct SimRigConfig {
   bool support = true;               // the plinth the object rests on
   std::string object = "figurine";   // the built-in object scanned (builtin_objects.h), unless a mesh is given
   bool speckle = false, microstep_error = false, filter_shift = false;  // effects (ARCHITECTURE.md)
+  // The object (and the support, now the platter) on a turntable instead of turned by hand.
+  std::optional<SimTurntableConfig> turntable;
 
   // The exact calibration of this rig (camera, every laser plane of the sweep, color response).
   core::Calibration TrueCalibration() const;
@@ -99,7 +103,8 @@ SimRigConfig DefaultSimRig();
 // The text of resources/rigs/sim-default.json as compiled in (for the support bundle).
 const char* DefaultSimRigJson();
 // "sim" or "sim:ideal" (the default without speckle, microstep errors and filter shift), each
-// optionally followed by ":pebble" or ":dark-vase" (another built-in object).
+// optionally followed by ":pebble" or ":dark-vase" (another built-in object); ":turntable"
+// after "sim" or "sim:ideal" puts the object on the simulated turntable (sim_turntable.h).
 SimRigConfig SimRigByName(const std::string& name);
 // Parses a rig JSON whose devices are all "sim". Throws core::InputError naming the field.
 // Whether `name` is one of the built-in objects' names (figurine, pebble, dark-vase).

@@ -33,6 +33,11 @@ SimWorld::SimWorld(SimRigConfig rig, core::TriangleMesh object, unsigned seed)
     : rig_(std::move(rig)), truth_(rig_.TrueCalibration()), object_(std::move(object)), seed_(seed) {
   if (rig_.support)
     support_ = MakePlinth(rig_.camera.look_at_mm[0], rig_.camera.look_at_mm[1], kPlinthRadiusMm, kPlinthHeightMm);
+  if (rig_.support && rig_.turntable) {  // the platter: a disc about the turntable's axis, top through its point
+    support_ = MakePlinth(0, 0, rig_.turntable->platter_radius_mm, kPlinthHeightMm);
+    const Eigen::Isometry3f world_from_platter = rig_.turntable->WorldFromPlatter().cast<float>();
+    for (auto& v : support_->vertices_mm) v = world_from_platter * v;
+  }
   renderer_ = std::make_unique<SimRenderer>(rig_, truth_);
   RebuildScene();
 }
@@ -40,6 +45,9 @@ SimWorld::SimWorld(SimRigConfig rig, core::TriangleMesh object, unsigned seed)
 SimWorld::~SimWorld() = default;
 
 Eigen::Isometry3d SimWorld::WorldFromObject(int frame_index) const {
+  // On a turntable the object stays as it was put down for frame 0 and turns with the platter.
+  if (rig_.turntable && frame_index != 0)
+    return rig_.turntable->MotionAtStep(frame_index * rig_.turntable->steps_per_frame) * WorldFromObject(0);
   std::mt19937 random(seed_ * 7919u + static_cast<unsigned>(frame_index));
   std::uniform_real_distribution<double> jitter(-1.0, 1.0);
   // Frames 0-4 upright, 5-7 flipped over, and so on; turned by about 47 degrees each time.
@@ -79,7 +87,7 @@ core::TriangleMesh SimWorld::ObjectInWorld(int frame_index) const {
 void SimWorld::RebuildScene() {
   auto scene = std::make_unique<RayScene>();
   scene->AddMesh(ObjectInWorld(frame_));
-  if (support_) scene->AddMesh(*support_);
+  if (support_) scene->AddMesh(rig_.turntable ? SupportInWorld(frame_) : *support_);
   scene->Commit();
   renderer_->PrepareView(*scene);
   scene_ = std::move(scene);
@@ -117,9 +125,33 @@ core::Image8 SimWorld::TakePicture(double exposure_us) {
 void SimWorld::ShowTarget(const std::optional<TargetPlacement>& placement) {
   std::lock_guard lock(mutex_);
   showing_target_ = placement.has_value();
+  target_home_ = placement;
   if (!placement) return;
   if (!target_renderer_) target_renderer_ = std::make_unique<TargetRenderer>(rig_, truth_);
-  target_renderer_->PrepareView(*placement);
+  target_renderer_->PrepareView(OnPlatter(*placement));
+}
+
+TargetPlacement SimWorld::OnPlatter(const TargetPlacement& placement) const {
+  if (!rig_.turntable) return placement;
+  TargetPlacement turned = placement;
+  turned.world_from_target = rig_.turntable->MotionAtStep(turntable_step_) * placement.world_from_target;
+  return turned;
+}
+
+void SimWorld::SetTurntableStep(int step) {
+  std::lock_guard lock(mutex_);
+  turntable_step_ = step;
+  if (showing_target_ && target_home_) target_renderer_->PrepareView(OnPlatter(*target_home_));
+}
+
+int SimWorld::turntable_step() const { std::lock_guard lock(mutex_); return turntable_step_; }
+
+core::TriangleMesh SimWorld::SupportInWorld(int frame_index) const {
+  core::TriangleMesh moved = *support_;
+  if (!rig_.turntable) return moved;
+  const Eigen::Isometry3f motion = rig_.turntable->MotionAtStep(frame_index * rig_.turntable->steps_per_frame).cast<float>();
+  for (auto& v : moved.vertices_mm) v = motion * v;
+  return moved;
 }
 
 void SimWorld::ShowColorChart(const std::optional<ColorChartPlacement>& placement) {
@@ -143,6 +175,7 @@ void SimWorld::WriteGroundTruth(const std::string& directory, int frame_count) c
   core::WritePlyMesh(directory + "/object.ply", object_);
   if (support_) core::WritePlyMesh(directory + "/support.ply", *support_);
   WriteSpeckleTruth(directory + "/speckle.json", rig_, truth_);
+  if (rig_.turntable) WriteTurntableTruth(directory + "/turntable.json", *rig_.turntable, frame_count);
   if (IsBuiltinArtifact(rig_.object)) WriteArtifactTruth(directory + "/artifact.json", BuiltinArtifactTruth(rig_.object));
   nlohmann::json frames = nlohmann::json::array();
   const Eigen::Isometry3d world_from_object_0 = WorldFromObject(0);

@@ -70,6 +70,12 @@ class SimWorld {
   // or a target) until ShowColorChart(std::nullopt).
   void ShowColorChart(const std::optional<ColorChartPlacement>& placement);
   bool showing_color_chart() const;
+  // The turntable (rig().turntable): the step the platter was sent to. A target shown rests on
+  // the platter and turns with it; the object's frames are at step frame * steps_per_frame.
+  void SetTurntableStep(int step);
+  int turntable_step() const;
+  // The support in world coordinates in a frame (the platter turns with the object).
+  core::TriangleMesh SupportInWorld(int frame_index) const;
 
  private:
   void RebuildScene();
@@ -92,6 +98,9 @@ class SimWorld {
   bool showing_target_ = false;
   std::unique_ptr<ColorChartRenderer> chart_renderer_;  // built on first use
   std::optional<ColorChartPlacement> chart_;
+  int turntable_step_ = 0;
+  std::optional<TargetPlacement> target_home_;  // the target where it stands at turntable step 0
+  TargetPlacement OnPlatter(const TargetPlacement& placement) const;
 };
 
 // Loads a mesh for the simulator (PLY or OBJ with vertex colors or a texture), checks that it

@@ -95,3 +95,6 @@ colorscan_test(test_planar_cli SOURCES test_planar_cli.cc
   LIBS colorscan_app opencv_imgcodecs opencv_core LABELS cli)
 target_compile_definitions(test_planar_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_planar_cli colorscan-cli)
+# The turntable: the simulated one, its axis calibrated, a scan merged from its seeds, a wrong axis.
+colorscan_test(test_turntable SOURCES test_turntable.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+target_link_libraries(test_turntable PRIVATE nlohmann_json::nlohmann_json)

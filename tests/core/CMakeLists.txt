@@ -35,3 +35,5 @@ target_link_libraries(test_session_log PRIVATE Threads::Threads)
 colorscan_test(test_vdi2634 SOURCES test_vdi2634.cc LIBS colorscan_core LABELS core)
 # The camera as OpenCV FileStorage YAML against cv::FileStorage itself (issue 3).
 colorscan_test(test_opencv_yaml SOURCES test_opencv_yaml.cc LIBS colorscan_core opencv_core LABELS core)
+# The turntable axis fit on synthetic views with a known axis, and its calibration-file block.
+colorscan_test(test_turntable_axis SOURCES test_turntable_axis.cc LIBS colorscan_core LABELS core)

@@ -70,7 +70,7 @@ void ExpectRefusedNaming(const std::string& text, const std::string& field) {
 TEST(CalibrationFile, BadOrMissingFieldsAreNamed) {
   ExpectRefusedNaming("{not json", "invalid JSON");
   ExpectRefusedNaming(Mutated([](auto& j) { j["format"] = "something"; }), "format");
-  ExpectRefusedNaming(Mutated([](auto& j) { j["version"] = 3; }), "version");
+  ExpectRefusedNaming(Mutated([](auto& j) { j["version"] = 4; }), "version");
   ExpectRefusedNaming(Mutated([](auto& j) { j["camera"].erase("K"); }), "camera.K");
   ExpectRefusedNaming(Mutated([](auto& j) { j["camera"]["K"][0][0] = -5; }), "camera.K");
   ExpectRefusedNaming(Mutated([](auto& j) { j["camera"]["distortion"] = {1, 2}; }), "camera.distortion");
