@@ -3,9 +3,11 @@
 // and the exact geometry that follows from them: the true calibration of the simulator.
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "core/calibration/calibration.h"
+#include "hardware/sim/sim_turntable.h"
 
 namespace colorscan::hw::sim {
 
@@ -94,6 +96,8 @@ struct SimRigConfig {
   // run under a sanitizer, whose laser pictures render 5-15x slower, lengthens it in its rig
   // file or with --rig sim:watchdog_ms=N (sim_faults.h).
   int watchdog_ms = 2000;
+  // The object (and the support, now the platter) on a turntable instead of turned by hand.
+  std::optional<SimTurntableConfig> turntable;
 
   // The exact calibration of this rig (camera, every laser plane of the sweep, color response).
   core::Calibration TrueCalibration() const;
@@ -104,7 +108,8 @@ SimRigConfig DefaultSimRig();
 // The text of resources/rigs/sim-default.json as compiled in (for the support bundle).
 const char* DefaultSimRigJson();
 // "sim" or "sim:ideal" (the default without speckle, microstep errors and filter shift), each
-// optionally followed by ":pebble" or ":dark-vase" (another built-in object).
+// optionally followed by ":pebble" or ":dark-vase" (another built-in object); ":turntable"
+// after "sim" or "sim:ideal" puts the object on the simulated turntable (sim_turntable.h).
 SimRigConfig SimRigByName(const std::string& name);
 // Parses a rig JSON whose devices are all "sim". Throws core::InputError naming the field.
 // Whether `name` is one of the built-in objects' names (figurine, pebble, dark-vase).

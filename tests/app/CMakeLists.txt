@@ -97,3 +97,6 @@ target_compile_definitions(test_planar_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:
 add_dependencies(test_planar_cli colorscan-cli)
 # The color chart wizard's engine on the simulated rig: a refused capture retaken, the saved matrix.
 colorscan_test(test_color_wizard SOURCES test_color_wizard.cc LIBS colorscan_app LABELS app)
+# The turntable: the simulated one, its axis calibrated, a scan merged from its seeds, a wrong axis.
+colorscan_test(test_turntable SOURCES test_turntable.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+target_link_libraries(test_turntable PRIVATE nlohmann_json::nlohmann_json)
