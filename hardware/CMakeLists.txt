@@ -37,6 +37,7 @@ colorscan_library(colorscan_hardware
   sim/sim_faults.cc
   sim/speckle.cc
   sim/sim_renderer.cc
+  sim/sim_gloss.cc
   sim/sim_rig_config.cc
   sim/sim_targets.cc
   sim/sim_world.cc

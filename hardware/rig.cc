@@ -22,6 +22,7 @@ Rig MakeSimRig(sim::SimRigConfig config, const RigOptions& options, const sim::S
   core::TriangleMesh object =
       options.object_path.empty() ? sim::MakeBuiltinObject(config.object) : sim::LoadObjectMesh(options.object_path);
   auto world = std::make_shared<sim::SimWorld>(std::move(config), std::move(object), options.seed);
+  if (options.object_path.empty()) world->SetObjectGloss(sim::BuiltinObjectGloss(world->rig().object, world->object()));
   auto faults = std::make_shared<sim::FaultInjector>(world, spec.faults);
   Rig rig;
   rig.name = world->rig().name;

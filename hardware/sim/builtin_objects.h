@@ -2,8 +2,10 @@
 // The simulated rig's built-in meshes.
 
 #include <string>
+#include <vector>
 
 #include "core/geometry/point_cloud.h"
+#include "hardware/sim/sim_gloss.h"
 
 namespace colorscan::hw::sim {
 
@@ -26,6 +28,12 @@ core::TriangleMesh MakeDarkVase();
 // The built-in object of that name: "figurine", "pebble" or "dark-vase" (the rig file's
 // scene.object). Throws core::InputError naming the known ones.
 core::TriangleMesh MakeBuiltinObject(const std::string& name);
+
+// The gloss of a built-in object per vertex of its mesh (sim_gloss.h): the dark vase's black
+// lacquer is glossy (k_s 0.06, exponent 300: where the mirror geometry lines up its laser line
+// is about 110 times its diffuse return and saturates the sensor, its highlight in the colour
+// picture about 4 degrees wide), everything else is matt (empty).
+std::vector<Gloss> BuiltinObjectGloss(const std::string& name, const core::TriangleMesh& mesh);
 
 // The plinth the object rests on, in world coordinates: a cylinder whose top is the disc of
 // `radius_mm` around `center_xy_mm` at z = 0.

@@ -1,5 +1,5 @@
 // The two built-in objects of issue 5's quality section that are hard to register: a nearly
-// symmetric pebble and a vase with large dark areas (builtin_objects.h).
+// symmetric pebble and a vase with large dark and shiny areas (builtin_objects.h).
 #include <cmath>
 
 #include "hardware/sim/builtin_objects.h"
@@ -83,7 +83,7 @@ Vec3 PebbleColor(double theta, double phi) {
 }
 
 // The vase: a rounded body with a flared lip, a ridge band and a boss; the lower body and a
-// wide panel are black lacquer, the rest a matt glaze with a printed band.
+// wide panel are glossy black lacquer (BuiltinObjectGloss), the rest a matt glaze with a printed band.
 double VaseRadius(double theta, double phi) {
   const Vec3 d = Direction(theta, phi);
   // A superellipsoid (exponent 3): flatter flanks than an ellipsoid, rounded edges.
@@ -116,7 +116,25 @@ Vec3 VaseColor(double theta, double phi) {
   return color;
 }
 
+// The lacquer's gloss (a clear coat: about 4-6 % specular reflection at normal incidence) follows
+// its darkness; the glaze and the print stay matt.
+constexpr float kLacquerSpecular = 0.06f, kLacquerShininess = 300.f;
+
+Gloss VaseGlossAt(const Eigen::Vector3f& vertex_mm) {
+  const Vec3 d = vertex_mm.cast<double>().normalized();
+  const double theta = std::acos(std::clamp(d.z(), -1.0, 1.0)), phi = std::atan2(d.y(), d.x());
+  return {float(kLacquerSpecular * VaseDarkness(theta, phi)), kLacquerShininess};
+}
+
 }  // namespace
+
+std::vector<Gloss> BuiltinObjectGloss(const std::string& name, const core::TriangleMesh& mesh) {
+  std::vector<Gloss> gloss;
+  if (name != "dark-vase") return gloss;
+  gloss.reserve(mesh.vertices_mm.size());
+  for (const Eigen::Vector3f& vertex : mesh.vertices_mm) gloss.push_back(VaseGlossAt(vertex));
+  return gloss;
+}
 
 core::TriangleMesh MakePebble() {
   return StarShapedMesh(150, 460, PebbleRadius, PebbleColor);

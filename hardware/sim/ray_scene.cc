@@ -18,6 +18,7 @@ namespace {
 struct MeshSurface {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3d> albedo;  // linear, per vertex
+  std::vector<Gloss> gloss;              // per vertex; empty: matt
   std::vector<std::array<std::int32_t, 3>> faces;
 };
 
@@ -25,6 +26,7 @@ struct SphereSurface {
   Eigen::Vector3d center;
   double radius;
   Eigen::Vector3d albedo;
+  Gloss gloss;
 };
 
 Eigen::Vector3d LinearAlbedo(core::Rgb8 c) {
@@ -68,6 +70,12 @@ struct RayScene::Impl {
     // Embree may report a hit a hair outside the triangle; keep the colour inside it.
     const double c1 = std::clamp(b1, 0.0, 1.0), c2 = std::clamp(b2, 0.0, 1.0 - c1);
     hit.albedo = (1 - c1 - c2) * mesh.albedo[f[0]] + c1 * mesh.albedo[f[1]] + c2 * mesh.albedo[f[2]];
+    if (!mesh.gloss.empty()) {
+      const float w0 = float(1 - c1 - c2), w1 = float(c1), w2 = float(c2);
+      const Gloss &g0 = mesh.gloss[f[0]], &g1 = mesh.gloss[f[1]], &g2 = mesh.gloss[f[2]];
+      hit.gloss.specular = w0 * g0.specular + w1 * g1.specular + w2 * g2.specular;
+      hit.gloss.shininess = w0 * g0.shininess + w1 * g1.shininess + w2 * g2.shininess;
+    }
     return hit;
   }
 
@@ -85,6 +93,7 @@ struct RayScene::Impl {
     hit.point_mm = o + hit.t * d;
     hit.normal = (hit.point_mm - sphere.center).normalized();
     hit.albedo = sphere.albedo;
+    hit.gloss = sphere.gloss;
     return hit;
   }
 };
@@ -141,6 +150,26 @@ int RayScene::AddSphere(const Eigen::Vector3d& center, double radius, core::Rgb8
   impl_->spheres.push_back({center, radius, LinearAlbedo(color)});
   impl_->surfaces.emplace_back(false, static_cast<int>(impl_->spheres.size()) - 1);
   return static_cast<int>(impl_->surfaces.size()) - 1;
+}
+
+void RayScene::SetUniformGloss(int surface, const Gloss& gloss) {
+  const auto [is_mesh, index] = impl_->surfaces.at(surface);
+  if (!is_mesh) {
+    impl_->spheres[index].gloss = gloss;
+    return;
+  }
+  MeshSurface& mesh = impl_->meshes[index];
+  mesh.gloss.assign(mesh.vertices.size(), gloss);
+}
+
+void RayScene::SetVertexGloss(int surface, const std::vector<Gloss>& per_vertex) {
+  const auto [is_mesh, index] = impl_->surfaces.at(surface);
+  if (!is_mesh) throw core::InputError("simulator: per-vertex gloss given for a sphere");
+  MeshSurface& mesh = impl_->meshes[index];
+  if (per_vertex.size() != mesh.vertices.size())
+    throw core::InputError("simulator: " + std::to_string(per_vertex.size()) + " gloss values for a mesh of " +
+                           std::to_string(mesh.vertices.size()) + " vertices");
+  mesh.gloss = per_vertex;
 }
 
 void RayScene::Commit() { rtcCommitScene(impl_->scene); }

@@ -5,10 +5,12 @@
 // float precision (the simulator must be far more exact than the scanner it simulates).
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "core/geometry/point_cloud.h"
+#include "hardware/sim/sim_gloss.h"
 
 namespace colorscan::hw::sim {
 
@@ -19,6 +21,7 @@ struct SurfaceHit {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, geometric, facing the ray origin
   int surface = -1;                 // as returned by Add*
   Eigen::Vector3d albedo = Eigen::Vector3d::Zero();  // linear reflectance per RGB channel
+  Gloss gloss;                      // matt unless the surface was given gloss (sim_gloss.h)
 };
 
 class RayScene {
@@ -31,6 +34,10 @@ class RayScene {
   // Surfaces are copied; colors are sRGB (vertex colors interpolated across each triangle).
   int AddMesh(const core::TriangleMesh& mesh_in_world);
   int AddSphere(const Eigen::Vector3d& center_mm, double radius_mm, core::Rgb8 color);
+  // Gloss of a surface already added: one value for all of it (mesh or sphere), or one per
+  // vertex of a mesh (interpolated across each triangle like its colours).
+  void SetUniformGloss(int surface, const Gloss& gloss);
+  void SetVertexGloss(int surface, const std::vector<Gloss>& per_vertex);
   void Commit();  // after the last Add, before the first ray
 
   SurfaceHit Intersect(const Eigen::Vector3d& origin_mm, const Eigen::Vector3d& direction) const;

@@ -7,6 +7,7 @@
 
 #include "core/camera/camera_model.h"
 #include "hardware/sim/sim_color_response.h"
+#include "hardware/sim/sim_gloss.h"
 #include "hardware/sim/speckle.h"
 
 namespace colorscan::hw::sim {
@@ -74,6 +75,7 @@ void SimRenderer::PrepareView(const RayScene& scene) {
       p.hit = true;
       p.point_mm = hit.point_mm;
       p.albedo = hit.albedo.cast<float>();
+      ShadeReflectance(scene, hit, -ray.normalized(), &p);
       // How the surface point moves per pixel along the row, on the tangent plane:
       // X(u) = C + t(u) r(u), t(u) = N.(X - C) / N.r(u).
       const double n_dot_r = hit.normal.dot(ray);
@@ -107,6 +109,24 @@ void SimRenderer::PrepareView(const RayScene& scene) {
     speckle_ = SpecklePattern(rig_, lit, 0x5EC1E000ull + views_prepared_);
   }
   ++views_prepared_;
+}
+
+void SimRenderer::ShadeReflectance(const RayScene& scene, const SurfaceHit& hit, const Eigen::Vector3d& to_camera,
+                                   PixelView* p) const {
+  p->ambient_rgb = p->albedo;
+  p->laser_reflectance = p->albedo[0];
+  if (hit.gloss.specular <= 0) return;  // matt: exactly the albedo, as before gloss existed
+  const float diffuse_share = 1 - hit.gloss.specular;
+  const Eigen::Vector3d lamp = RigLampPosition(truth_);
+  const Eigen::Vector3d to_lamp = (lamp - hit.point_mm).normalized();
+  const bool lamp_visible = hit.normal.dot(to_lamp) > 0 && !scene.Occluded(hit.point_mm, lamp);
+  const double ambient_lobe = AmbientSpecular(hit.gloss, hit.normal, to_lamp, to_camera, lamp_visible);
+  p->ambient_rgb = diffuse_share * p->albedo + Eigen::Vector3f::Constant(float(ambient_lobe));
+  // The laser's lobe, per unit of its irradiance (laser_gain carries cos(incidence)): bright
+  // where the normal bisects the directions to the emitter and to the camera.
+  const Eigen::Vector3d to_emitter = (truth_.laser.rotating->axis_point_mm - hit.point_mm).normalized();
+  const double laser_lobe = SpecularRelative(hit.gloss, hit.normal, to_emitter, to_camera);
+  p->laser_reflectance = float(diffuse_share * p->albedo[0] + laser_lobe);
 }
 
 void SimRenderer::BucketPixelsBySteps() {
@@ -171,7 +191,7 @@ std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
     const int channel = Channel(u, v);
     const float site_response = channel >= 0 ? response[channel] : response[0];
     const float speckle = speckle_.empty() ? 1.f : speckle_[i];
-    signal[std::size_t(v) * width_ + u] += float(peak * profile * p.laser_gain * p.albedo[0] * site_response) * speckle;
+    signal[std::size_t(v) * width_ + u] += float(peak * profile * p.laser_gain * p.laser_reflectance * site_response) * speckle;
   }
   return signal;
 }
@@ -179,22 +199,23 @@ std::vector<float> SimRenderer::ExpectedSignal(const Lighting& lighting) const {
 std::vector<float> SimRenderer::AmbientSites(const Eigen::Vector2d& shift_px) const {
   std::vector<float> sites(std::size_t(width_) * height_);
   const Eigen::Matrix3f camera_from_scene = CameraFromScene(rig_.camera).cast<float>();
-  // Uniform diffuse light: the radiance is the albedo times a constant, whatever the normal.
+  // Uniform diffuse light: a matt surface's radiance is its albedo times a constant, whatever
+  // the normal; glossy ones add their lobe (ambient_rgb).
 #pragma omp parallel for schedule(static)
   for (int v = 0; v < height_; ++v)
     for (int u = 0; u < width_; ++u) {
-      const Eigen::Vector3f rgb = camera_from_scene * AmbientAlbedo(u - shift_px.x(), v - shift_px.y());
+      const Eigen::Vector3f rgb = camera_from_scene * AmbientRadiance(u - shift_px.x(), v - shift_px.y());
       sites[std::size_t(v) * width_ + u] = SiteValue(rgb, Channel(u, v));
     }
   return sites;
 }
 
-Eigen::Vector3f SimRenderer::AmbientAlbedo(double u, double v) const {
+Eigen::Vector3f SimRenderer::AmbientRadiance(double u, double v) const {
   const Eigen::Vector3f background = Eigen::Vector3f::Constant(float(rig_.ambient_background));
   const auto at = [&](int uu, int vv) -> Eigen::Vector3f {
     uu = std::clamp(uu, 0, width_ - 1), vv = std::clamp(vv, 0, height_ - 1);
     const PixelView& p = view_[std::size_t(vv) * width_ + uu];
-    return p.hit ? p.albedo : background;
+    return p.hit ? p.ambient_rgb : background;
   };
   const int u0 = int(std::floor(u)), v0 = int(std::floor(v));
   if (u0 == u && v0 == v) return at(u0, v0);

@@ -1,5 +1,6 @@
 #pragma once
-// Renders the pictures of the simulated camera: the color picture (uniform diffuse light) and
+// Renders the pictures of the simulated camera: the color picture (uniform diffuse light, plus
+// the lamp's highlight on glossy surfaces, sim_gloss.h) and
 // the laser pictures (the light plane of stepper step k with a Gaussian profile across it,
 // shadowed where the laser cannot reach), through the lens distortion, on a Bayer RG8 or mono
 // sensor, with shot and read noise, 8-bit.
@@ -70,14 +71,22 @@ class SimRenderer {
     Eigen::Vector3f d_point_du = Eigen::Vector3f::Zero();  // mm per pixel along the image row, on the tangent plane
     Eigen::Vector3f d_point_dv = Eigen::Vector3f::Zero();  // ... down the column (with a filter shift only)
     Eigen::Vector3f albedo;      // linear RGB
+    // Under the rig's light, relative to a white matt surface: the albedo, or with gloss
+    // (1 - k_s) albedo + the lobe's white light (sim_gloss.h). Made once per view: the camera
+    // and the light do not move, so the ambient sites made from it stay right for every picture.
+    Eigen::Vector3f ambient_rgb = Eigen::Vector3f::Zero();
+    float laser_reflectance = 0;  // the red albedo, or with gloss (1 - k_s) albedo + the laser's lobe
     float laser_gain = 0;        // cos(incidence) * distance falloff; 0 when shadowed
     bool hit = false;
   };
 
   int Channel(int u, int v) const;  // 0, 1, 2 = R, G, B; -1 = mono
   float SiteValue(const Eigen::Vector3f& rgb, int channel) const;
-  // The albedo (background where no surface) seen at image position (u, v), bilinear.
-  Eigen::Vector3f AmbientAlbedo(double u, double v) const;
+  // The ambient radiance (background where no surface) seen at image position (u, v), bilinear.
+  Eigen::Vector3f AmbientRadiance(double u, double v) const;
+  // The pixel's ambient_rgb and laser_reflectance from its hit's albedo and gloss.
+  void ShadeReflectance(const RayScene& scene, const SurfaceHit& hit, const Eigen::Vector3d& to_camera,
+                        PixelView* pixel) const;
   // Every site's value under the ambient light at unit exposure and transmission, seen through
   // an image shift of `shift_px`.
   std::vector<float> AmbientSites(const Eigen::Vector2d& shift_px) const;

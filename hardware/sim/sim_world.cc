@@ -78,11 +78,22 @@ core::TriangleMesh SimWorld::ObjectInWorld(int frame_index) const {
 
 void SimWorld::RebuildScene() {
   auto scene = std::make_unique<RayScene>();
-  scene->AddMesh(ObjectInWorld(frame_));
+  const int object_surface = scene->AddMesh(ObjectInWorld(frame_));
+  if (!object_gloss_.empty()) scene->SetVertexGloss(object_surface, object_gloss_);
   if (support_) scene->AddMesh(*support_);
   scene->Commit();
   renderer_->PrepareView(*scene);
   scene_ = std::move(scene);
+}
+
+void SimWorld::SetObjectGloss(std::vector<Gloss> per_vertex) {
+  std::lock_guard lock(mutex_);
+  if (per_vertex.empty() && object_gloss_.empty()) return;  // matt stays matt: no new view
+  if (!per_vertex.empty() && per_vertex.size() != object_.vertices_mm.size())
+    throw core::InputError("simulator: " + std::to_string(per_vertex.size()) + " gloss values for an object of " +
+                           std::to_string(object_.vertices_mm.size()) + " vertices");
+  object_gloss_ = std::move(per_vertex);
+  RebuildScene();
 }
 
 void SimWorld::PlaceObjectForFrame(int frame_index) {

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -16,6 +17,7 @@
 #include "core/geometry/point_cloud.h"
 #include "core/image/image.h"
 #include "hardware/sim/sim_color_chart.h"
+#include "hardware/sim/sim_gloss.h"
 #include "hardware/sim/sim_rig_config.h"
 #include "hardware/sim/sim_targets.h"
 
@@ -40,6 +42,11 @@ class SimWorld {
   Eigen::Isometry3d WorldFromObject(int frame_index) const;
   // The object mesh moved into world coordinates for a frame.
   core::TriangleMesh ObjectInWorld(int frame_index) const;
+
+  // Gloss per vertex of the object (sim_gloss.h; empty: matt, the default), e.g. the dark
+  // vase's lacquer (BuiltinObjectGloss). Rebuilds the current view.
+  void SetObjectGloss(std::vector<Gloss> per_vertex);
+  const std::vector<Gloss>& object_gloss() const { return object_gloss_; }
 
   void PlaceObjectForFrame(int frame_index);
   int current_frame() const;
@@ -78,6 +85,7 @@ class SimWorld {
   core::Calibration truth_;
   core::TriangleMesh object_;
   std::optional<core::TriangleMesh> support_;
+  std::vector<Gloss> object_gloss_;
   unsigned seed_;
 
   mutable std::mutex mutex_;

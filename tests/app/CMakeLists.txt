@@ -35,6 +35,7 @@ add_dependencies(test_cli_hardware colorscan-cli colorscan-fake-camera)
 set_tests_properties(test_cli_hardware PROPERTIES RESOURCE_LOCK gige_vision_port_3956 TIMEOUT 300)
 # Calibration on the simulated rig: targets, detection, camera and laser, both wizards.
 colorscan_test(test_calibration_sim SOURCES test_calibration_sim.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+colorscan_test(test_calibration_ideal SOURCES test_calibration_ideal.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 colorscan_test(test_calibrate_cli SOURCES test_calibrate_cli.cc LIBS colorscan_app opencv_imgcodecs opencv_imgproc opencv_core LABELS cli)
 target_compile_definitions(test_calibrate_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_calibrate_cli colorscan-cli)

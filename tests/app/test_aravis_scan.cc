@@ -49,7 +49,8 @@ ScanOutcome ScanInto(hw::Rig& rig, const std::string& dir) {
 
 TEST(ScanThroughAravis, PointsLieOnTheTrueSurfaceAsCloselyAsADirectSimulatedScan) {
   const std::string base = (fs::temp_directory_path() / ("colorscan_aravis_scan_" + std::to_string(::getpid()))).string();
-  hw::Rig rig = hw::OpenRig("sim");
+  // sim:ideal: the floors of test_scan_end_to_end are the scanner's own (no speckle).
+  hw::Rig rig = hw::OpenRig("sim:ideal");
   const ScanOutcome direct = ScanInto(rig, base + "_direct");
 
   // The simulated world now answers GigE Vision triggers on 127.0.0.1.

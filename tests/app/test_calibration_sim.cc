@@ -2,7 +2,8 @@
 // target's detection, both wizards walked (with a refused view retaken), the camera and laser
 // figures, and the figure that matters: a scan with the measured calibration. One fixture
 // calibrates once (9 camera views; every 2nd laser step at 3 target placements, seed 1 of the
-// default rig "sim", with its microstep errors and filter glass shift).
+// default rig "sim", with its speckle, microstep errors and filter glass shift). The sim:ideal
+// floor of the measured calibration's scan: test_calibration_ideal.cc.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -275,9 +276,9 @@ TEST_F(CalibrationOnSim, ScanWithTheMeasuredCalibrationIsWithinTwentyPercentOfTh
   std::cout << "surface RMS: measured calibration " << measured << " mm, true calibration " << true_calibration
             << " mm\n";
   RecordProperty("measured_over_true", std::to_string(measured / true_calibration));
-  // "sim" has the microstep errors and the filter shift on (speckle off): the floor
-  // for sim is the ratio; the 0.05 mm of sim:ideal holds on this harder rig too.
-  EXPECT_LT(measured, 0.05);
+  // "sim" has speckle, the microstep errors and the filter shift on: the floor for sim
+  // is the ratio (0.05 mm is sim:ideal's, test_calibration_ideal.cc; the speckle limit of this
+  // rig, 0.0505 mm, leaves no scan of sim within it).
   EXPECT_LT(measured, 1.2 * true_calibration);
 }
 

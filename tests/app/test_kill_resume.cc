@@ -81,7 +81,7 @@ TEST(KillAndResume, AScanKilledTwiceMidFrameIsResumedToTheEnd) {
   fs::remove_all(project);
   const std::string frames = std::to_string(kFrames);
 
-  pid_t scan = Spawn({COLORSCAN_CLI, "scan", "--rig", "sim", "--frames", frames, "--stride", "8", "--keep-raw", "--quiet",
+  pid_t scan = Spawn({COLORSCAN_CLI, "scan", "--rig", "sim:ideal", "--frames", frames, "--stride", "8", "--keep-raw", "--quiet",
                       "--out", project});
   ASSERT_GT(scan, 0);
   KillAfterFrame(scan, project, 0, 300ms);  // in the middle of frame 1's sweep

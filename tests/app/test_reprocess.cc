@@ -21,19 +21,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Scans one frame (every 8th step) into `dir` on a fresh simulated rig: the same seed gives
+// Scans one frame (every 8th step) into `dir` on a fresh sim:ideal rig (the 0.05 mm floor is the
+// scanner's own, without speckle): the same seed gives
 // the same pictures, whatever the calibration.
 void ScanOneFrame(const std::string& dir, const core::Calibration* calibration, bool keep_raw) {
   fs::remove_all(dir);
   PrepareOutputDirectory(dir, false);
-  hw::Rig rig = hw::OpenRig("sim");
+  hw::Rig rig = hw::OpenRig("sim:ideal");
   ScanOptions options;
   options.frames = 1;
   options.project_dir = dir;
   options.frame.step_stride = 8;
   options.plan.keep_raw = keep_raw;
   core::SilentProgress progress;
-  ScanProject(rig, calibration ? *calibration : rig.simulation->true_calibration(), "sim", "test", options, progress);
+  ScanProject(rig, calibration ? *calibration : rig.simulation->true_calibration(), "sim:ideal", "test", options, progress);
 }
 
 // Every laser plane moved 1 mm along its normal: a calibration that is plainly wrong.
@@ -47,7 +48,7 @@ class Reprocess : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     base_ = (fs::temp_directory_path() / ("colorscan_reprocess_" + std::to_string(::getpid()))).string();
-    const core::Calibration truth = hw::OpenRig("sim").simulation->true_calibration();
+    const core::Calibration truth = hw::OpenRig("sim:ideal").simulation->true_calibration();
     const core::Calibration wrong = Shifted(truth);
     ScanOneFrame(base_ + "/wrong", &wrong, true);
     ScanOneFrame(base_ + "/direct", &truth, false);
@@ -107,7 +108,7 @@ TEST_F(Reprocess, TheProjectRecordsTheNewCalibration) {
 TEST_F(Reprocess, AProjectWithoutRawPicturesIsRefusedUnchanged) {
   const std::string before = core::ReadWholeFile(base_ + "/direct/project.json");
   core::SilentProgress progress;
-  EXPECT_THROW(ReprocessProject(base_ + "/direct", hw::OpenRig("sim").simulation->true_calibration(), "x", {}, progress),
+  EXPECT_THROW(ReprocessProject(base_ + "/direct", hw::OpenRig("sim:ideal").simulation->true_calibration(), "x", {}, progress),
                core::InputError);
   EXPECT_EQ(core::ReadWholeFile(base_ + "/direct/project.json"), before);
 }

@@ -1,5 +1,7 @@
 // End to end on the simulated rig: scan a frame of the built-in object with the simulator's
 // true calibration, read the project back from disk, and compare with the ground truth files.
+// The 0.05 mm floors are the scanner's own, on sim:ideal; on sim (speckle on) the floor is the
+// rig's speckle limit (issue 4: within 1.2x of it).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,6 +13,7 @@
 #include "core/io/ply.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
+#include "hardware/sim/speckle.h"
 
 namespace colorscan::app {
 namespace {
@@ -23,12 +26,12 @@ class ScanEndToEnd : public ::testing::Test {
     project_ = (fs::temp_directory_path() / ("colorscan_e2e_" + std::to_string(::getpid()))).string();
     fs::remove_all(project_);
     PrepareOutputDirectory(project_, false);
-    hw::Rig rig = hw::OpenRig("sim");
+    hw::Rig rig = hw::OpenRig("sim:ideal");
     ScanOptions options;
     options.frames = 1;
     options.project_dir = project_;
     core::SilentProgress progress;
-    result_ = new ScanResult(ScanProject(rig, rig.simulation->true_calibration(), "sim", "simulator truth", options,
+    result_ = new ScanResult(ScanProject(rig, rig.simulation->true_calibration(), "sim:ideal", "simulator truth", options,
                                          progress));
     laser_on_after_scan_ = rig.laser->IsOn();
   }
@@ -116,19 +119,45 @@ TEST_F(ScanEndToEnd, AnOtherObjectFromAFileIsScannedToo) {
       sphere.faces.push_back({b, a + segments, b + segments});
     }
   core::WritePly(dir + "/sphere.ply", sphere);
-  hw::Rig rig = hw::OpenRig("sim", {dir + "/sphere.ply", 5});
+  hw::Rig rig = hw::OpenRig("sim:ideal", {dir + "/sphere.ply", 5});
   ScanOptions options;
   options.frames = 1;
   options.project_dir = dir + "/project";
   options.frame.step_stride = 3;
   fs::create_directories(options.project_dir);
   core::SilentProgress progress;
-  ScanProject(rig, rig.simulation->true_calibration(), "sim", "simulator truth", options, progress);
+  ScanProject(rig, rig.simulation->true_calibration(), "sim:ideal", "simulator truth", options, progress);
   const GroundTruth truth = ReadGroundTruth(options.project_dir + "/ground_truth");
   const core::PointCloud frame = core::ReadPly(options.project_dir + "/frames/frame_000.ply");
   EXPECT_GT(frame.size(), 10000u);
   const core::SurfaceAccuracy accuracy = MeasureFrame(frame, truth, 0);
   EXPECT_LE(accuracy.surface_rms_mm, 0.05);
+  EXPECT_LE(accuracy.color_rmse, 8.0);
+  fs::remove_all(dir);
+}
+
+// The default rig has speckle on: a frame (every 2nd step) with the true calibration lies within
+// 1.2x the rig's speckle limit (ground_truth/speckle.json) of the true surface, the issue's
+// floor on sim; the colours keep their floor.
+TEST(ScanEndToEndOnSim, PointsLieWithinTheSpeckleLimitOfTheTrueSurface) {
+  const std::string dir = (fs::temp_directory_path() / ("colorscan_e2e_speckle_" + std::to_string(::getpid()))).string();
+  fs::remove_all(dir);
+  PrepareOutputDirectory(dir, false);
+  hw::Rig rig = hw::OpenRig("sim");
+  ASSERT_TRUE(rig.simulation->rig().speckle);
+  ScanOptions options;
+  options.frames = 1;
+  options.project_dir = dir;
+  options.frame.step_stride = 2;
+  core::SilentProgress progress;
+  ScanProject(rig, rig.simulation->true_calibration(), "sim", "simulator truth", options, progress);
+  const GroundTruth truth = ReadGroundTruth(dir + "/ground_truth");
+  const core::SurfaceAccuracy accuracy = MeasureFrame(core::ReadPly(dir + "/frames/frame_000.ply"), truth, 0);
+  const double limit_mm = hw::sim::RigSpeckleLimit(rig.simulation->rig(), truth.calibration).depth_mm;
+  std::printf("surface RMS on sim %.4f mm, speckle limit %.4f mm (ratio %.2f)\n", accuracy.surface_rms_mm, limit_mm,
+              accuracy.surface_rms_mm / limit_mm);
+  RecordProperty("surface_rms_over_speckle_limit", std::to_string(accuracy.surface_rms_mm / limit_mm));
+  EXPECT_LE(accuracy.surface_rms_mm, 1.2 * limit_mm);
   EXPECT_LE(accuracy.color_rmse, 8.0);
   fs::remove_all(dir);
 }

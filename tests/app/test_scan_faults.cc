@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 constexpr int kFrames = 2;
 constexpr int kStride = 8;             // 49 laser pictures a frame: the paths, not the detail, are under test
-constexpr double kSurfaceRmsMm = 0.05; // as test_kill_resume: a frame scanned where the plan put the object
+constexpr double kSurfaceRmsMm = 0.05; // as test_kill_resume: a frame scanned where the plan put the object (sim:ideal)
 
 struct FaultCase {
   const char* name;
@@ -86,18 +86,18 @@ class ScanFaults : public ::testing::TestWithParam<FaultCase> {
 
 TEST_P(ScanFaults, FailsCleanlyOrRidesItOutAndTheProjectCompletes) {
   const FaultCase& c = GetParam();
-  hw::Rig rig = hw::OpenRig(std::string("sim:faults=") + c.faults + ":laser_log=" + log_);
+  hw::Rig rig = hw::OpenRig(std::string("sim:ideal:faults=") + c.faults + ":laser_log=" + log_);
   PrepareOutputDirectory(dir_, false);
   core::SilentProgress progress;
   if (!c.frame_fails) {
-    const ScanResult result = ScanProject(rig, rig.simulation->true_calibration(), "sim", "test", Options(dir_, 0), progress);
+    const ScanResult result = ScanProject(rig, rig.simulation->true_calibration(), "sim:ideal", "test", Options(dir_, 0), progress);
     EXPECT_FALSE(result.cancelled);
     EXPECT_EQ(LastLine(log_), "off");
     ExpectFramesIntact(dir_, kFrames);
     return;
   }
   try {
-    ScanProject(rig, rig.simulation->true_calibration(), "sim", "test", Options(dir_, 0), progress);
+    ScanProject(rig, rig.simulation->true_calibration(), "sim:ideal", "test", Options(dir_, 0), progress);
     FAIL() << "the scan went through the fault";
   } catch (const FrameFailedError& e) {
     const std::string what = e.what();
@@ -113,7 +113,7 @@ TEST_P(ScanFaults, FailsCleanlyOrRidesItOutAndTheProjectCompletes) {
   const RecoveryReport recovered = RecoverProject(dir_);
   ASSERT_EQ(recovered.manifest.frames.size(), 1u);
   hw::Rig again = hw::OpenRig(recovered.manifest.rig);
-  ScanProject(again, again.simulation->true_calibration(), "sim", "test", Options(dir_, 1), progress);
+  ScanProject(again, again.simulation->true_calibration(), "sim:ideal", "test", Options(dir_, 1), progress);
   ExpectFramesIntact(dir_, kFrames);
 }
 

@@ -5,6 +5,7 @@ colorscan_test(test_hardware
     test_sim_rig.cc
     test_sim_effects.cc
     test_speckle.cc
+    test_sim_gloss.cc
   LIBS colorscan_hardware colorscan_core
   LABELS hardware)
 

@@ -37,7 +37,7 @@ double DocumentedErrorDeg(const SimStepperConfig& s, int k) {
 
 TEST(SimEffects, SimTurnsEveryEffectOnAndSimIdealNone) {
   const SimRigConfig sim = SimRigByName("sim"), ideal = SimRigByName("sim:ideal");
-  EXPECT_TRUE(sim.microstep_error && sim.filter_shift);
+  EXPECT_TRUE(sim.speckle && sim.microstep_error && sim.filter_shift);
   EXPECT_FALSE(ideal.speckle || ideal.microstep_error || ideal.filter_shift);
   const core::Calibration truth = ideal.TrueCalibration();
   EXPECT_TRUE(truth.filter_shift_px.isZero());

@@ -23,6 +23,7 @@ struct ExactRig {
     rig.camera.bayer = false;  // every pixel sees the laser
     rig.camera.noise = false;
     rig.filter_shift = false;  // the exact unshifted line; the glass's shift: test_sim_effects.cc
+    rig.speckle = false;       // the exact line profile; speckle: test_speckle.cc
     truth = rig.TrueCalibration();
     world_from_camera = truth.camera_from_world.inverse();
   }

@@ -103,7 +103,8 @@ TEST(SimWorld, ObjectRestsOnTheSupportAndIsTurnedAndFlippedBetweenFrames) {
 }
 
 TEST(SimWorld, TheLaserLineAppearsOnlyWhileTheLaserIsOn) {
-  Rig rig = OpenRig("sim");
+  // sim:ideal: the 500 rows were set without speckle (on sim its grains leave 479 at this step).
+  Rig rig = OpenRig("sim:ideal");
   rig.filter->MoveTo(Filter::Position::kClosed);
   rig.laser_stepper->MoveTo(195);
   rig.laser->SetOn(false);
