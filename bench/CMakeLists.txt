@@ -18,3 +18,7 @@ endif()
 add_executable(colorscan-merge-eval merge_eval_main.cc)
 target_link_libraries(colorscan-merge-eval PRIVATE colorscan_app nlohmann_json::nlohmann_json)
 colorscan_warnings(colorscan-merge-eval)
+# colorscan-merge-pairs: pairwise ICP started from the true poses of a simulated project.
+add_executable(colorscan-merge-pairs merge_pairs_main.cc)
+target_link_libraries(colorscan-merge-pairs PRIVATE colorscan_app)
+colorscan_warnings(colorscan-merge-pairs)

@@ -76,6 +76,7 @@ colorscan_library(colorscan_core
   registration/frame_registration.cc
   registration/global_alignment.cc
   registration/icp.cc
+  registration/local_quadric.cc
   registration/kabsch.cc
   registration/point_tree.cc
   registration/pose_graph.cc

@@ -109,18 +109,28 @@ std::vector<Pair> FindPairs(const Target& s, const std::vector<std::int32_t>& sa
 }
 
 // One Gauss-Newton step of the joint objective; returns the left increment [w, t].
+// The pair's geometric residual (mm) and its gradient in p: to the target's quadric when asked
+// and fitted, else to its tangent plane.
+double GeometricResidual(const Pair& pr, const Target& t, bool quadric, Eigen::Vector3d* gradient) {
+  const Eigen::Vector3d q = t.cloud.positions_mm[pr.q].cast<double>(), n = t.cloud.normals[pr.q].cast<double>();
+  if (quadric && !t.quadrics.empty()) return QuadricResidual(t.quadrics[pr.q], q, n, pr.p, gradient);
+  *gradient = n;
+  return n.dot(pr.p - q);
+}
+
 Vector6d SolveStep(const std::vector<Pair>& pairs, const Target& t, double lambda, double gain, double scale_mm,
-                   Matrix6d* geometric_information) {
+                   bool quadric, Matrix6d* geometric_information) {
   Matrix6d a = Matrix6d::Zero();
   Vector6d b = Vector6d::Zero();
   geometric_information->setZero();
   const double wg = std::sqrt(1 - lambda), wc = std::sqrt(lambda);
   for (const Pair& pr : pairs) {
     const Eigen::Vector3d q = t.cloud.positions_mm[pr.q].cast<double>(), n = t.cloud.normals[pr.q].cast<double>();
-    const double rg = n.dot(pr.p - q);
+    Eigen::Vector3d gradient;
+    const double rg = GeometricResidual(pr, t, quadric, &gradient);
     const double robust = 1.0 / (1.0 + (rg / scale_mm) * (rg / scale_mm));  // Cauchy weight
     Vector6d jg;
-    jg << pr.p.cross(n), n;
+    jg << pr.p.cross(gradient), gradient;
     a += robust * wg * wg * jg * jg.transpose();
     b += robust * wg * wg * jg * rg;
     *geometric_information += jg * jg.transpose();
@@ -156,6 +166,7 @@ double Gain(const std::vector<Pair>& pairs, const Target& t) {
 
 IcpTarget::IcpTarget(PointCloud c) : cloud(std::move(c)), tree(cloud.positions_mm) {
   BoundaryFlags(this);
+  if (cloud.has_normals()) quadrics = FitLocalQuadrics(cloud, tree);
   if (cloud.has_colors() && cloud.has_normals()) LuminanceGradients(this);
 }
 
@@ -188,13 +199,17 @@ IcpResult RefineIcpPrepared(const std::vector<const IcpTarget*>& source_levels,
     const bool colored = source.cloud.has_colors() && !target.luma.empty();
     const bool use_color = o.color_weight > 0 && colored && level.photometric;
     const double lambda = use_color ? o.color_weight : 0.0;
+    // The quadric only on the finest level: a coarse level's pairs lie farther from their
+    // target point than its quadric's neighbourhood reaches.
+    const bool quadric = o.point_to_quadric && l + 1 == levels;
     std::vector<Pair> pairs;
     for (int it = 0; it < level.max_iterations; ++it) {
       pairs = FindPairs(source, sample, target, result.target_from_source, level.max_distance_mm, min_cos,
                         o.drop_boundary_pairs);
       if (pairs.size() < 6) break;
       if (use_color) result.gain = Gain(pairs, target);
-      const Vector6d x = SolveStep(pairs, target, lambda, result.gain, level.max_distance_mm / 3, &result.information);
+      const double scale_mm = level.robust_scale_mm > 0 ? level.robust_scale_mm : level.max_distance_mm / 3.0;
+      const Vector6d x = SolveStep(pairs, target, lambda, result.gain, scale_mm, quadric, &result.information);
       if (!x.allFinite()) break;
       result.target_from_source = Increment(x) * result.target_from_source;
       if (x.head<3>().norm() < level.stop_rotation_rad && x.tail<3>().norm() < level.stop_translation_mm) break;
@@ -205,7 +220,8 @@ IcpResult RefineIcpPrepared(const std::vector<const IcpTarget*>& source_levels,
     if (colored && !use_color) result.gain = Gain(pairs, target);
     double sum_sq = 0, color_sq = 0;
     for (const Pair& pr : pairs) {
-      const double rg = target.cloud.normals[pr.q].cast<double>().dot(pr.p - target.cloud.positions_mm[pr.q].cast<double>());
+      Eigen::Vector3d gradient;
+      const double rg = GeometricResidual(pr, target, quadric, &gradient);
       sum_sq += rg * rg;
       if (colored) color_sq += std::pow(target.luma[pr.q] - result.gain * pr.source_luma, 2);
     }

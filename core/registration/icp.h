@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include "core/geometry/point_cloud.h"
+#include "core/registration/local_quadric.h"
 #include "core/registration/point_tree.h"
 
 namespace colorscan::core {
@@ -28,6 +29,9 @@ struct IcpLevel {
   // finest one, whose result is the pose (measured: docs/merging.md, "Speed").
   double stop_rotation_rad = 1e-6;
   double stop_translation_mm = 1e-5;
+  // Scale of the Cauchy weight (mm): pairs much farther from the plane than this count little.
+  // 0: a third of max_distance_mm.
+  double robust_scale_mm = 0;
 };
 
 struct IcpOptions {
@@ -49,6 +53,9 @@ struct IcpOptions {
   // coarse level. 0: every level runs.
   double abandon_below_fitness = 0;
   bool drop_boundary_pairs = true;   // drop pairs with a point on either cloud's edge
+  // On the finest level, distances to each target point's local quadric instead of its tangent plane (local_quadric.h:
+  // the plane's curvature bias turned pairs of a smooth ellipsoid by tenths of a degree).
+  bool point_to_quadric = true;
 };
 
 struct IcpResult {
@@ -74,6 +81,7 @@ struct IcpTarget {
   // Points on the edge of the scanned surface (their neighbours lie to one side): pairs that
   // involve one are dropped, since beyond a frame's edge the nearest point is not the partner.
   std::vector<char> boundary;
+  std::vector<LocalQuadric> quadrics;    // one per point (FitLocalQuadrics); empty without normals
   explicit IcpTarget(PointCloud c);      // builds the tree, the boundary flags and, with colors, the gradients
 };
 
