@@ -41,6 +41,7 @@ colorscan_library(colorscan_core
   geometry/model_frame.cc
   fusion/cloud_fusion.cc
   fusion/mesh_cleanup.cc
+  fusion/mesh_topology.cc
   fusion/sparse_tsdf.cc
   image/bayer.cc
   image/line_region.cc

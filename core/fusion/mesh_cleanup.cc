@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/common/errors.h"
+#include "core/fusion/mesh_topology.h"
 
 namespace colorscan::core {
 namespace {
@@ -50,57 +51,6 @@ void FillLoop(TriangleMesh* mesh, const std::vector<std::int32_t>& loop) {
   if (!mesh->colors.empty()) mesh->colors.push_back({std::uint8_t(color.x()), std::uint8_t(color.y()), std::uint8_t(color.z())});
   // A boundary edge a->b runs along its face's winding; the filling face goes b->a.
   for (std::size_t k = 0; k < loop.size(); ++k) mesh->faces.push_back({loop[(k + 1) % loop.size()], loop[k], c});
-}
-
-// Vertex clustering on a grid of `cell_mm`: one vertex per occupied cell (the mean), faces that
-// collapse dropped.
-TriangleMesh Cluster(const TriangleMesh& mesh, float cell_mm) {
-  std::unordered_map<std::uint64_t, std::int32_t> slot;
-  std::vector<std::int32_t> remap(mesh.vertices_mm.size());
-  std::vector<Eigen::Vector3f> sum;
-  std::vector<Eigen::Vector3f> color;
-  std::vector<int> count;
-  for (std::size_t i = 0; i < mesh.vertices_mm.size(); ++i) {
-    const Eigen::Vector3f& p = mesh.vertices_mm[i];
-    auto cell = [&](float x) { return std::uint64_t(std::int64_t(std::floor(x / cell_mm)) + (1 << 20)) & 0x1FFFFF; };
-    const auto [it, added] = slot.try_emplace((cell(p.x()) << 42) | (cell(p.y()) << 21) | cell(p.z()), std::int32_t(sum.size()));
-    if (added) sum.push_back(Eigen::Vector3f::Zero()), color.push_back(Eigen::Vector3f::Zero()), count.push_back(0);
-    sum[it->second] += p;
-    if (!mesh.colors.empty()) color[it->second] += Eigen::Vector3f(mesh.colors[i][0], mesh.colors[i][1], mesh.colors[i][2]);
-    ++count[it->second];
-    remap[i] = it->second;
-  }
-  TriangleMesh out;
-  for (std::size_t k = 0; k < sum.size(); ++k) {
-    out.vertices_mm.push_back(sum[k] / float(count[k]));
-    if (!mesh.colors.empty()) {
-      const Eigen::Vector3f c = color[k] / float(count[k]);
-      out.colors.push_back({std::uint8_t(c.x()), std::uint8_t(c.y()), std::uint8_t(c.z())});
-    }
-  }
-  std::unordered_map<std::uint64_t, bool> seen;
-  for (const auto& f : mesh.faces) {
-    std::array<std::int32_t, 3> g = {remap[f[0]], remap[f[1]], remap[f[2]]};
-    if (g[0] == g[1] || g[1] == g[2] || g[0] == g[2]) continue;
-    out.faces.push_back(g);
-  }
-  return out;
-}
-
-void DropUnusedVertices(TriangleMesh* mesh) {
-  std::vector<std::int32_t> remap(mesh->vertices_mm.size(), -1);
-  TriangleMesh out;
-  for (auto& f : mesh->faces)
-    for (auto& v : f) {
-      if (remap[v] < 0) {
-        remap[v] = std::int32_t(out.vertices_mm.size());
-        out.vertices_mm.push_back(mesh->vertices_mm[v]);
-        if (!mesh->colors.empty()) out.colors.push_back(mesh->colors[v]);
-      }
-      v = remap[v];
-    }
-  out.faces = std::move(mesh->faces);
-  *mesh = std::move(out);
 }
 
 }  // namespace
@@ -148,18 +98,12 @@ MeshCleanupReport CleanUpMesh(TriangleMesh* mesh, const MeshCleanupOptions& o) {
   MeshCleanupReport report;
   report.faces_before = mesh->faces.size();
   report.components_dropped = DropSmallComponents(mesh, o.min_component_faces);
-  if (o.target_faces > 0 && mesh->faces.size() > o.target_faces) {
-    // Mean edge length sets the first cell; grow it until the mesh is small enough.
-    double edge = 0;
-    for (const auto& f : mesh->faces) edge += (mesh->vertices_mm[f[0]] - mesh->vertices_mm[f[1]]).norm();
-    float cell = float(edge / double(mesh->faces.size())) * std::sqrt(float(mesh->faces.size()) / float(o.target_faces));
-    TriangleMesh smaller = Cluster(*mesh, cell);
-    while (smaller.faces.size() > o.target_faces) smaller = Cluster(*mesh, cell *= 1.15f);
-    *mesh = std::move(smaller);
-  }
+  // Sheets touching at a vertex become separate vertices: then every boundary loop is simple
+  // and can be filled, and the collapses below keep the mesh manifold.
+  report.vertices_split = SplitNonManifoldVertices(mesh);
   for (const auto& loop : BoundaryLoops(*mesh)) {
     // A loop through one vertex twice (two holes touching there) would give that vertex's
-    // edge to the fan's centre four triangles: it stays open.
+    // edge to the fan's centre four triangles: it stays open (after the split there is none).
     std::vector<std::int32_t> sorted = loop;
     std::sort(sorted.begin(), sorted.end());
     const bool simple = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
@@ -170,6 +114,7 @@ MeshCleanupReport CleanUpMesh(TriangleMesh* mesh, const MeshCleanupOptions& o) {
       ++report.holes_left;
     }
   }
+  if (o.target_faces > 0) DecimateManifold(mesh, o.target_faces);
   DropUnusedVertices(mesh);
   report.faces_after = mesh->faces.size();
   return report;

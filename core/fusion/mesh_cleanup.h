@@ -11,8 +11,8 @@ namespace colorscan::core {
 
 struct MeshCleanupOptions {
   int max_hole_edges = 40;          // boundary loops of at most this many edges are filled (0: none)
-  bool watertight = false;          // fill every boundary loop, whatever its size (not those through a vertex twice)
-  std::size_t target_faces = 0;     // decimate to at most this many triangles (0: keep all)
+  bool watertight = false;          // fill every boundary loop, whatever its size: a closed, oriented mesh
+  std::size_t target_faces = 0;     // decimate to at most this many triangles (0: keep all), keeping it manifold
   std::size_t min_component_faces = 50;  // drop floating fragments smaller than this
   std::string Validate() const;
 };
@@ -21,6 +21,7 @@ struct MeshCleanupReport {
   int holes_filled = 0, holes_left = 0;  // boundary loops closed / still open
   std::size_t components_dropped = 0;
   std::size_t faces_before = 0, faces_after = 0;
+  std::size_t vertices_split = 0;        // non-manifold vertices' copies added (one per extra fan)
 };
 
 // Boundary loops of a mesh: chains of edges that only one triangle uses.

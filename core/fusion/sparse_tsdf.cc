@@ -93,8 +93,10 @@ struct Extractor {
     auto [it, added] = vertex_of_edge[direction - 1].try_emplace(GridKey(low), std::int32_t(mesh.vertices_mm.size()));
     if (!added) return it->second;
     const float sa = va.Sdf(), sb = vb.Sdf();
-    // Kept off the corners, so that two edges that meet there never give one point twice.
-    const float t = std::clamp(sa / (sa - sb), 1e-3f, 1.0f - 1e-3f);
+    // Kept off the corners by 2 % of a voxel (0.008 mm), so that two edges that meet there
+    // never give one point twice and the triangles around a corner where the distance is about
+    // zero are not so small that a self-intersection test in float precision sees them cross.
+    const float t = std::clamp(sa / (sa - sb), 0.02f, 0.98f);
     const Eigen::Vector3f at = a.cast<float>() * (1 - t) + b.cast<float>() * t;
     mesh.vertices_mm.push_back((at + Eigen::Vector3f::Constant(0.5f)) * o.voxel_mm);
     const Eigen::Vector3f ca = Eigen::Vector3f(va.r, va.g, va.b) / std::max(va.weight, 1e-6f);

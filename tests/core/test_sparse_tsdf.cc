@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -14,6 +13,7 @@
 #include "core/evaluation/mesh_distance.h"
 #include "core/io/ply.h"
 #include "core/registration/cloud_geometry.h"
+#include "tests/core/open3d_check.h"
 #include "tests/core/registration_fixtures.h"
 
 namespace colorscan::core {
@@ -42,16 +42,6 @@ std::size_t EdgesWithMoreThanTwoFaces(const TriangleMesh& mesh) {
   return bad;
 }
 
-std::string RunPython(const std::string& script) {
-  std::string out;
-  FILE* pipe = ::popen(("/usr/bin/python3 -c '" + script + "' 2>&1").c_str(), "r");
-  if (!pipe) return out;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  ::pclose(pipe);
-  return out;
-}
-
 TEST(SparseTsdf, EveryEdgeHasAtMostTwoTrianglesAndTheMeshLiesOnTheSurface) {
   const TriangleMesh figurine = hw::sim::MakeFigurine();
   TriangleMesh mesh = IntegrateAndExtract(AllAround(figurine));
@@ -71,7 +61,7 @@ TEST(SparseTsdf, EveryEdgeHasAtMostTwoTrianglesAndTheMeshLiesOnTheSurface) {
   const std::string path =
       (std::filesystem::temp_directory_path() / ("colorscan_tsdf_" + std::to_string(::getpid()) + ".ply")).string();
   WritePlyMesh(path, mesh);
-  const std::string out = RunPython(
+  const std::string out = testing_support::RunPython(
       "import open3d as o3d; m = o3d.io.read_triangle_mesh(\"" + path +
       "\"); print(len(m.triangles), m.is_edge_manifold(allow_boundary_edges=True))");
   std::filesystem::remove(path);
