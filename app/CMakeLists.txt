@@ -25,6 +25,7 @@ if(COLORSCAN_BUILD_GUI)
 endif()
 # The merge job and its evaluation (issue 5).
 target_sources(colorscan_app PRIVATE merge/merge_accuracy.cc merge/merge_job.cc)
+target_sources(colorscan_app PRIVATE merge/mesh_accuracy.cc)
 target_sources(colorscan_app PRIVATE merge/manual_alignment.cc)  # placing a frame by hand (issue 7)
 # The merge's evaluation (app/merge/merge_accuracy.cc) runs its nearest-point queries in parallel.
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -27,6 +27,8 @@ std::vector<Eigen::Vector3f> SampleSurface(const core::TriangleMesh& mesh, float
 
 }  // namespace
 
+std::vector<Eigen::Vector3f> SampleMeshSurface(const core::TriangleMesh& mesh, float sample_mm) { return SampleSurface(mesh, sample_mm); }
+
 PoseErrors MeasurePoseErrors(const std::vector<Eigen::Isometry3d>& model_from_frame, const std::vector<bool>& registered,
                              const GroundTruth& truth) {
   PoseErrors e;

@@ -32,6 +32,9 @@ struct CoverageOptions {
   float sample_mm = 0.5f;   // spacing of the samples on the true surface
 };
 
+// Points spread over every triangle of `mesh` about sample_mm apart, and its vertices.
+std::vector<Eigen::Vector3f> SampleMeshSurface(const core::TriangleMesh& mesh, float sample_mm);
+
 // Coverage (0..1, higher is better) of `model` (model frame) over the object surface the frames
 // saw; frames are in their own (world) coordinates.
 double MeasureCoverage(const core::PointCloud& model, const std::vector<core::PointCloud>& frames,

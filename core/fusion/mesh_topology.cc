@@ -166,7 +166,14 @@ class Collapser {
     if (shared.empty() || shared.size() > 2 || !KeepsManifold(a, b, shared)) return;
     const Eigen::Vector3f to = 0.5f * (mesh_.vertices_mm[std::size_t(a)] + mesh_.vertices_mm[std::size_t(b)]);
     if (!KeepsShape(a, b, to)) return;
-    for (const auto f : shared) alive_[std::size_t(f)] = false;
+    for (const auto f : shared) {
+      alive_[std::size_t(f)] = false;
+      for (const auto apex : mesh_.faces[std::size_t(f)])
+        if (apex != a && apex != b) {
+          auto& list = faces_of_[std::size_t(apex)];
+          list.erase(std::remove(list.begin(), list.end(), f), list.end());
+        }
+    }
     faces_left_ -= shared.size();
     std::vector<std::int32_t> merged;
     for (const std::int32_t v : {a, b})

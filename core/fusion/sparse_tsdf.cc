@@ -30,7 +30,11 @@ Volume Integrate(const PointCloud& cloud, const TsdfOptions& o) {
   Volume volume;
   volume.reserve(cloud.size() * 8);
   const float v = o.voxel_mm, truncation = o.truncation_voxels * v;
-  const int reach = int(std::ceil(truncation / v));
+  // The footprint bridges the gaps between a sparse scan's laser lines (every third step: about
+  // 0.6 mm), which a narrower one leaves as holes; its Gaussian keeps the same shape at any size.
+  const float footprint_sq = o.footprint_voxels * o.footprint_voxels * v * v;
+  const float sigma_sq = footprint_sq / 2.25f;
+  const int reach = int(std::ceil(std::max(truncation, o.footprint_voxels * v) / v));
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3f p = cloud.positions_mm[i], n = cloud.normals[i];
     const Cell centre(int(std::floor(p.x() / v)), int(std::floor(p.y() / v)), int(std::floor(p.z() / v)));
@@ -42,8 +46,8 @@ Volume Integrate(const PointCloud& cloud, const TsdfOptions& o) {
           const float d = n.dot(x - p);
           if (std::abs(d) > truncation) continue;
           const float across_sq = (x - p - n * d).squaredNorm();
-          if (across_sq > 2.25f * v * v) continue;  // the point's footprint: 1.5 voxels across its normal
-          const float w = std::exp(-across_sq / (v * v));
+          if (across_sq > footprint_sq) continue;
+          const float w = std::exp(-across_sq / sigma_sq);
           Voxel& voxel = volume[c];
           voxel.sdf_weighted += w * d;
           voxel.weight += w;
@@ -161,6 +165,7 @@ std::string TsdfOptions::Validate() const {
   if (!(voxel_mm > 0.05f && voxel_mm < 20)) return "voxel_mm must be in (0.05, 20) mm";
   if (!(truncation_voxels >= 1.5f && truncation_voxels <= 10)) return "truncation_voxels must be in [1.5, 10]";
   if (!(min_weight > 0)) return "min_weight must be positive";
+  if (!(footprint_voxels >= 1 && footprint_voxels <= 5)) return "footprint_voxels must be in [1, 5]";
   return {};
 }
 

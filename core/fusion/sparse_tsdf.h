@@ -17,6 +17,7 @@ struct TsdfOptions {
   float voxel_mm = 0.4f;          // edge of a voxel
   float truncation_voxels = 2.5f; // the band on each side of the surface, in voxels
   float min_weight = 0.3f;        // voxels with less integrated weight count as unseen (no surface there)
+  float footprint_voxels = 2.0f;  // a point writes voxels this far across its normal (Gaussian weight, sigma = footprint / 1.5)
   std::string Validate() const;   // empty when valid, else names the bad field
 };
 

@@ -41,6 +41,8 @@ add_dependencies(test_calibrate_cli colorscan-cli)
 # Scans a small project once in its fixture, merges it without its ground truth, then checks it.
 colorscan_test(test_merge_end_to_end SOURCES test_merge_end_to_end.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 target_link_libraries(test_merge_end_to_end PRIVATE nlohmann_json::nlohmann_json)
+# The merge's mesh on a small scanned project: holes, seams and topology against the truth and Open3D.
+colorscan_test(test_merge_mesh SOURCES test_merge_mesh.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 # `colorscan-cli merge` on bad input: exit codes and messages.
 colorscan_test(test_merge_cli SOURCES test_merge_cli.cc LIBS colorscan_core LABELS cli)
 target_compile_definitions(test_merge_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 
 #include "core/evaluation/mesh_distance.h"
@@ -77,7 +76,7 @@ std::string Open3dVerdict(const TriangleMesh& mesh, const std::string& name) {
       "import open3d as o3d; m = o3d.io.read_triangle_mesh(\"" + path +
       "\"); print(len(m.triangles), m.is_edge_manifold(allow_boundary_edges=False), m.is_vertex_manifold(),"
       " m.is_watertight(), m.is_orientable())");
-  if (!std::getenv("KEEPMESH")) std::filesystem::remove(path);
+  std::filesystem::remove(path);
   return out;
 }
 
