@@ -24,7 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kFrames = 5;  // all upright (hardware/sim/sim_world.cc): the bottom is never seen
+// The project of test_merge_end_to_end: frames 0-4 upright, 5-6 flipped (hardware/sim/sim_world.cc).
+// (On its first 5 frames alone the mesh covers 99.1 %: docs/merging.md, "The mesh".)
+constexpr int kFrames = 7;
 
 class MergeMesh : public ::testing::Test {
  protected:
@@ -94,18 +96,17 @@ TEST_F(MergeMesh, IsEdgeAndVertexManifoldAndOriented) {
   EXPECT_EQ(t.edges_over_two_faces, 0u);
   EXPECT_EQ(t.non_manifold_vertices, 0u);
   EXPECT_EQ(t.misoriented_edges, 0u);
-  EXPECT_GT(t.boundary_edges, 0u);  // the unseen bottom stays open without --watertight
+  EXPECT_GT(t.boundary_edges, 0u);  // what no frame saw stays open without --watertight
   EXPECT_EQ(Open3dVerdict(*mesh_, "default"), std::to_string(mesh_->faces.size()) + " True False True True\n");
 }
 
-TEST_F(MergeMesh, WatertightAndDecimatedItIsClosedAndOriented) {
+// (Decimation of a closed mesh: tests/core/test_mesh_topology.cc, on a smaller mesh.)
+TEST_F(MergeMesh, WatertightItIsClosedAndOriented) {
   core::TriangleMesh mesh = *mesh_;
   core::MeshCleanupOptions options;
   options.watertight = true;
-  options.target_faces = 100000;
   const core::MeshCleanupReport report = core::CleanUpMesh(&mesh, options);
   EXPECT_EQ(report.holes_left, 0);
-  EXPECT_LE(mesh.faces.size(), options.target_faces);
   const core::MeshTopology t = core::CheckTopology(mesh);
   EXPECT_TRUE(t.Closed());
   EXPECT_TRUE(t.Oriented());
