@@ -131,6 +131,34 @@ TEST_F(ViewportToolsTest, PicksTheClickedPointAndMeasuresTheDistance) {
   EXPECT_FALSE(tool.PickAt(gap));
 }
 
+// Picked points are marked white inside a black ring, so they stand out on every frame color
+// of the per-frame shading (a marker in one of those colors vanished on its frame).
+TEST_F(ViewportToolsTest, PickMarkersStandOutOnEveryFrameColor) {
+  cloud_view_.Show(TwoSquares(kRed, kGreen));
+  const QPointF left_at = CentreOf(Pixel::kRed);
+  const double ratio = viewport_.devicePixelRatioF();
+  const QRect around(qRound((left_at.x() - 12) * ratio), qRound((left_at.y() - 12) * ratio), qRound(24 * ratio),
+                     qRound(24 * ratio));
+  SceneOverlay overlay(&viewport_);
+  overlay.SetMarkers({Eigen::Vector3f(-kSquareCenterX, 0, 0), Eigen::Vector3f(kSquareCenterX, 0, 0)});
+  for (int frame = 0; frame < 12; ++frame) {
+    core::PointCloud cloud = TwoSquares(kRed, kRed);
+    cloud_view_.Show(cloud, ShowOptions{.frame_of_point = std::vector<std::uint16_t>(cloud.size(), frame)});
+    cloud_view_.SetStyle(CloudStyle{.shading = Shading::kFrame});
+    const QImage image = GrabComplete();
+    long white = 0, black = 0;
+    for (int y = around.top(); y <= around.bottom(); ++y)
+      for (int x = around.left(); x <= around.right(); ++x) {
+        const QRgb p = image.pixel(x, y);
+        white += qRed(p) > 235 && qGreen(p) > 235 && qBlue(p) > 235;
+        black += qRed(p) < 20 && qGreen(p) < 20 && qBlue(p) < 20;
+      }
+    // About 11 x 11 white pixels inside a ring of about 100 black ones (at ratio 1).
+    EXPECT_GT(white, 60 * ratio * ratio) << "frame " << frame;
+    EXPECT_GT(black, 40 * ratio * ratio) << "frame " << frame;
+  }
+}
+
 TEST_F(ViewportToolsTest, TheClippingBoxHidesAndUnpicksWhatIsOutside) {
   cloud_view_.Show(TwoSquares(kRed, kGreen));
   const QPointF green_at = CentreOf(Pixel::kGreen);

@@ -7,20 +7,37 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
 #include "ui/viewport/vtk_viewport.h"
 
 namespace colorscan::ui {
+namespace {
+
+void SetMarkerLook(vtkProperty* look, double grey, double point_size_px, double line_width_px) {
+  look->SetColor(grey, grey, grey);
+  look->SetPointSize(static_cast<float>(point_size_px));
+  look->SetLineWidth(static_cast<float>(line_width_px));
+  look->SetLighting(false);
+}
+
+}  // namespace
 
 struct SceneOverlay::Impl {
   explicit Impl(VtkViewport* v);
   ~Impl();
 
   VtkViewport* viewport;
+  // The markers' own renderer, layer 1 of the viewport's window on the scene's camera: drawn
+  // after the scene at every render and erasing nothing (neither colors nor depth), so the
+  // cloud's progressive passes drawn later (erase off) do not cover a marker on a picked point
+  // point by point: the overlay comes last and wins the tie. Nearer geometry still hides it.
+  vtkNew<vtkRenderer> overlay;
   vtkNew<vtkPolyData> markers;
   vtkNew<vtkPolyDataMapper> markers_mapper;
   vtkNew<vtkActor> markers_actor;
+  vtkNew<vtkActor> markers_outline_actor;  // the same markers, larger and black, drawn first
   vtkNew<vtkPolyData> box;
   vtkNew<vtkPolyDataMapper> box_mapper;
   vtkNew<vtkActor> box_actor;
@@ -29,24 +46,35 @@ struct SceneOverlay::Impl {
 SceneOverlay::Impl::Impl(VtkViewport* v) : viewport(v) {
   markers_mapper->SetInputData(markers);
   markers_mapper->ScalarVisibilityOff();
+  // White inside a black ring: one of the two stands out on any color of point (a single hue
+  // vanishes on a frame shaded in it, as yellow did on the yellow frame).
+  const double ratio = viewport->devicePixelRatioF();
+  markers_outline_actor->SetMapper(markers_mapper);
+  SetMarkerLook(markers_outline_actor->GetProperty(), 0.0, 15 * ratio, 4 * ratio);
+  markers_outline_actor->PickableOff();
   markers_actor->SetMapper(markers_mapper);
-  vtkProperty* marker_look = markers_actor->GetProperty();
-  marker_look->SetColor(1.0, 0.85, 0.0);  // yellow: stands out on colored points
-  marker_look->SetPointSize(static_cast<float>(11 * viewport->devicePixelRatioF()));
-  marker_look->SetLineWidth(static_cast<float>(2 * viewport->devicePixelRatioF()));
-  marker_look->SetLighting(false);
+  SetMarkerLook(markers_actor->GetProperty(), 1.0, 11 * ratio, 2 * ratio);
   markers_actor->PickableOff();
   box_mapper->SetInputData(box);
   box_actor->SetMapper(box_mapper);
   box_actor->GetProperty()->SetColor(0.3, 0.8, 1.0);
   box_actor->GetProperty()->SetLighting(false);
   box_actor->PickableOff();
-  viewport->renderer()->AddActor(markers_actor);
+  vtkRenderWindow* window = viewport->renderer()->GetRenderWindow();
+  window->SetNumberOfLayers(2);
+  overlay->SetLayer(1);
+  overlay->SetErase(0);
+  overlay->InteractiveOff();  // the interactor moves the scene's camera, which the overlay shares
+  overlay->SetActiveCamera(viewport->renderer()->GetActiveCamera());
+  window->AddRenderer(overlay);
+  // The ring first, the white over it (same depth: the later one wins).
+  overlay->AddActor(markers_outline_actor);
+  overlay->AddActor(markers_actor);
   viewport->renderer()->AddActor(box_actor);
 }
 
 SceneOverlay::Impl::~Impl() {
-  viewport->renderer()->RemoveActor(markers_actor);
+  if (vtkRenderWindow* window = viewport->renderer()->GetRenderWindow()) window->RemoveRenderer(overlay);
   viewport->renderer()->RemoveActor(box_actor);
 }
 
