@@ -201,6 +201,9 @@ void VtkViewport::Impl::Paint() {
   // Qt changed GL state behind the back of VTK's cache: re-read it, and save it for Qt.
   state.Reset();
   state.Push();
+  // VTK's own depth test (its window's initial state), not the GL default Qt leaves: with
+  // less-or-equal the overlay's markers, drawn last, win over points at their very depth.
+  state.vtkglDepthFunc(GL_LEQUAL);
   RenderScene();
   BlitIntoWidget(state);
   state.Pop();
