@@ -59,8 +59,10 @@ std::vector<hw::sim::TargetPlacement> Placements(const core::TwoPlaneTarget& tar
 
 std::vector<hw::sim::TargetPlacement> SimCameraViewPlacements(const core::TwoPlaneTarget& target,
                                                                const Eigen::Isometry3d& camera_from_world, int count) {
-  return Placements(target, camera_from_world, kMoves, std::clamp(count, 1, int(std::size(kMoves))));
+  return Placements(target, camera_from_world, kMoves, std::clamp(count, 1, SimCameraViewPlacementCount()));
 }
+
+int SimCameraViewPlacementCount() { return int(std::size(kMoves)); }
 
 std::vector<hw::sim::TargetPlacement> SimLaserPlacements(const core::TwoPlaneTarget& target,
                                                           const Eigen::Isometry3d& camera_from_world, int count) {

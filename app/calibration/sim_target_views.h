@@ -17,6 +17,8 @@ namespace colorscan::app {
 // engineer sees on the screen while moving the target.
 std::vector<hw::sim::TargetPlacement> SimCameraViewPlacements(const core::TwoPlaneTarget& target,
                                                                const Eigen::Isometry3d& camera_from_world, int count);
+// How many distinct placements SimCameraViewPlacements has (12): more views repeat none.
+int SimCameraViewPlacementCount();
 
 // `count` placements (1..5) for the laser sweeps, the first at the home place: turned, tilted
 // and moved so that the lines of nearly every step lie on the plates far apart.

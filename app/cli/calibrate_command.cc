@@ -5,6 +5,7 @@
 #include "app/calibration/calibration_report.h"
 #include "app/calibration/camera_wizard.h"
 #include "app/calibration/sim_calibration.h"
+#include "app/calibration/sim_target_views.h"
 #include "app/cli/commands.h"
 #include "app/cli/planar_calibrate.h"
 #include "app/cli/terminal_progress.h"
@@ -100,6 +101,10 @@ int RunCamera(const CalibrateArguments& a) {
     if (!rig.simulation)
       throw core::InputError("--rig " + a.rig + ": on a real rig, calibrate in the GUI's camera wizard or from "
                              "photographs with --images DIR (docs/calibration.md)");
+    if (a.views > SimCameraViewPlacementCount())
+      throw core::InputError("--views " + std::to_string(a.views) + ": the two-plane target has " +
+                             std::to_string(SimCameraViewPlacementCount()) + " simulated placements (1.." +
+                             std::to_string(SimCameraViewPlacementCount()) + "); planar boards take up to 24");
     SimCalibrationOptions options;
     options.target = target;
     options.camera_views = a.views;
@@ -152,7 +157,7 @@ void AddCalibrateCommand(CLI::App& app, Runner& run) {
   camera->add_option("--rig", args->rig, "sim or sim:ideal (the simulator places the target for each view)");
   camera->add_option("--images", args->images, "a folder of photographs (PNG/JPEG) of the target");
   camera->add_option("--target", args->target, "drone, chessboard, charuco, circles, or a target JSON")->capture_default_str();
-  camera->add_option("--views", args->views, "simulated rigs: target placements")->check(CLI::Range(1, 12))->capture_default_str();
+  camera->add_option("--views", args->views, "simulated rigs: target placements (two-plane target 1..12, planar board 2..24)")->check(CLI::Range(1, 24))->capture_default_str();
   camera->add_option("--seed", args->seed, "simulated rigs: noise")->capture_default_str();
   camera->add_option("--out", args->out, "CAL.json to write")->required();
   camera->callback([args, &run] { run = [args] { return RunCamera(*args); }; });

@@ -50,6 +50,11 @@ TEST_F(CalibrateCli, BadInputIsNamedAndNothingIsWritten) {
   EXPECT_NE(err.find("planar targets"), std::string::npos) << err;
   EXPECT_EQ(Run("calibrate laser --rig sim --calibration " + Path("missing.json") + " --out " + Path("c.json"), &err), 2);
   EXPECT_NE(err.find("missing.json"), std::string::npos) << err;
+  // The two-plane target has fewer simulated placements than a planar board's 24.
+  EXPECT_EQ(Run("calibrate camera --rig sim --target drone --views 13 --out " + Path("c.json"), &err), 2);
+  EXPECT_NE(err.find("--views 13"), std::string::npos) << err;
+  EXPECT_EQ(Run("calibrate camera --rig sim --target chessboard --views 25 --out " + Path("c.json"), &err), 2);
+  EXPECT_NE(err.find("--views"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(Path("c.json")));
 }
 
