@@ -102,6 +102,13 @@ class LoggingPositioner final : public ObjectPositioner {
     Logged("object positioner: frame " + std::to_string(frame_index), [&] { positioner_->PlaceForFrame(frame_index); });
     log::Info("object placed for frame " + std::to_string(frame_index));
   }
+  std::optional<int> TurntableStep() const override { return positioner_->TurntableStep(); }
+  int TurntableStepsPerFrame() const override { return positioner_->TurntableStepsPerFrame(); }
+  bool TurnTo(int step) override {
+    const bool turned = Logged("turntable: to step " + std::to_string(step), [&] { return positioner_->TurnTo(step); });
+    if (turned) log::Info("turntable at step " + std::to_string(step));
+    return turned;
+  }
 
  private:
   std::unique_ptr<ObjectPositioner> positioner_;

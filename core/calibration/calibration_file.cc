@@ -212,7 +212,10 @@ std::string CalibrationToJson(const Calibration& cal) {
   if (!cal.filter_shift_px.isZero() || corrected || !cal.color.ccm.isIdentity(0)) root["version"] = 2;
   if (!cal.filter_shift_px.isZero()) root["filter_shift_px"] = {cal.filter_shift_px.x(), cal.filter_shift_px.y()};
   // Version 3 only with a turntable block (a version-2 reader would drop it unseen).
-  if (cal.turntable) root["version"] = 3, root["turntable"] = TurntableJson(*cal.turntable);
+  if (cal.turntable) {
+    root["version"] = 3;
+    root["turntable"] = TurntableJson(*cal.turntable);
+  }
   return root.dump(2) + "\n";
 }
 

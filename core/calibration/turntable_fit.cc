@@ -54,7 +54,10 @@ Eigen::VectorXd Residuals(const Estimate& e, const std::vector<TurntableView>& v
   std::size_t at = 0;
   for (const auto& v : views) {
     const Eigen::Isometry3d predicted = Predicted(e, v.step);
-    for (const auto& x : v.target_points_mm) r.segment<3>(at) = predicted * x - v.world_from_target * x, at += 3;
+    for (const auto& x : v.target_points_mm) {
+      r.segment<3>(at) = predicted * x - v.world_from_target * x;
+      at += 3;
+    }
   }
   return r;
 }
@@ -95,7 +98,10 @@ Estimate Start(const std::vector<TurntableView>& views) {
     sum_turn_step += turn * steps, sum_step2 += steps * steps;
     slope = sum_turn_step / sum_step2;
   }
-  if (slope < 0) e.dir = -e.dir, slope = -slope;  // a positive step turns right-handed about dir
+  if (slope < 0) {  // a positive step turns right-handed about dir
+    e.dir = -e.dir;
+    slope = -slope;
+  }
   e.deg_per_step = slope;
   Eigen::MatrixXd a(3 * views.size() + 1, 3);
   Eigen::VectorXd b(3 * views.size() + 1);

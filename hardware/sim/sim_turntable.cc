@@ -1,5 +1,6 @@
 #include "hardware/sim/sim_turntable.h"
 
+#include <cmath>
 #include <random>
 
 #include "core/calibration/turntable_axis.h"

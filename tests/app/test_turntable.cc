@@ -112,7 +112,9 @@ TEST_F(TurntableScan, FramesRecordTheirTurntableStepsAndTheTruthTurnsAboutTheAxi
     const Eigen::Isometry3d expected =
         core::RotationAboutAxis(true_axis_.axis_point_mm, true_axis_.axis_dir, -angle);
     EXPECT_LT((truth_->model_from_frame[f].matrix() - expected.matrix()).norm(), 1e-6) << "frame " << f;
-    if (f > 0) EXPECT_NE(angle, f * true_axis_.steps_per_frame * true_axis_.deg_per_step);  // the drive's error
+    if (f > 0) {
+      EXPECT_NE(angle, f * true_axis_.steps_per_frame * true_axis_.deg_per_step);  // the drive's error
+    }
   }
 }
 
