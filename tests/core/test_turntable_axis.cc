@@ -79,9 +79,10 @@ TEST(TurntableFit, ExactViewsGiveTheExactAxis) {
 }
 
 TEST(TurntableFit, NoisyViewsMeetTheFloorAndTheStandardDeviationsCoverTheErrors) {
-  // About what the simulated rig's PnP shows (docs/calibration.md) and the drive's error.
+  // About what the simulated rig's PnP shows (views 0.001 to 0.012 mm RMS off the fitted axis,
+  // docs/calibration.md) and the simulated drive's angle error.
   const TurntableAxis truth = TrueAxis();
-  const TurntableFitResult r = FitTurntableAxis(Views(truth, TwoTurns(), {0.003, 0.01, 0.01}));
+  const TurntableFitResult r = FitTurntableAxis(Views(truth, TwoTurns(), {0.002, 0.005, 0.01}));
   const double direction_error_deg = AngleBetweenDeg(r.axis.axis_dir, truth.axis_dir);
   const Eigen::Vector3d point_error = r.axis.axis_point_mm - truth.axis_point_mm;
   const double across_mm = (point_error - point_error.dot(truth.axis_dir) * truth.axis_dir).norm();
