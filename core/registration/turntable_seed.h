@@ -27,13 +27,14 @@ struct TurntableSeed {
   // error of a drive and the fit's error are far below, a wrong axis is far above.
   double max_correction_deg = 0.5;
   double max_correction_mm = 2.0;
-  // The priors' standard deviations (the drive's angle error and the axis fit's), expressed
-  // in the units of the ICP edges' information, which assumes 1 mm point-to-plane noise
-  // against the rig's measured icp_noise_mm.
+  // The priors' standard deviations (the drive's angle error and the axis fit's). The ICP
+  // edges' information counts 1 mm point-to-plane noise over thousands of pairs, which on
+  // this rig is about as confident as their measured errors (a few hundredths of a degree);
+  // icp_noise_mm rescales the priors against it (1: both taken at face value).
   bool priors = true;
   double prior_rotation_sd_deg = 0.02;
   double prior_translation_sd_mm = 0.02;
-  double icp_noise_mm = 0.015;
+  double icp_noise_mm = 1.0;
 };
 
 // Seeds from the frames' turntable steps: model_from_frame[f] turns frame f's points back by
