@@ -219,8 +219,8 @@ TEST(CalibrationFile, CameraOnlyFilesRoundTripAndNewerVersionsAreNamed) {
   const std::string text = CalibrationToJson(cal);
   EXPECT_EQ(text.find("\"laser\""), std::string::npos);
   EXPECT_TRUE(ParseCalibration(text, "cal.json").laser.empty());
-  ExpectInputErrorNaming([&] { ParseCalibration(Replaced(text, "\"version\": 1", "\"version\": 3"), "cal.json"); },
-                         "version 3");
+  ExpectInputErrorNaming([&] { ParseCalibration(Replaced(text, "\"version\": 1", "\"version\": 4"), "cal.json"); },
+                         "version 4");
 }
 
 }  // namespace
