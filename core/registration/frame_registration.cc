@@ -60,8 +60,9 @@ double ColorAgreementLimit(const PreparedFrame& source, const PreparedFrame& tar
   return 1.0 - std::max(1.0 - o.min_edge_color_agreement, o.color_disagreement_factor * own);
 }
 
-bool Acceptable(const IcpResult& r, double color_agreement, double color_agreement_limit, const FrameRegistrationOptions& o) {
-  return r.fitness >= o.min_overlap && r.rms_mm <= o.max_edge_rms_mm && r.color_rms <= o.max_edge_color_rms &&
+bool Acceptable(const IcpResult& r, double color_agreement, double color_agreement_limit, const FrameRegistrationOptions& o,
+                double min_overlap) {
+  return r.fitness >= min_overlap && r.rms_mm <= o.max_edge_rms_mm && r.color_rms <= o.max_edge_color_rms &&
          color_agreement >= color_agreement_limit;
 }
 
@@ -77,7 +78,7 @@ PoseGraphEdge EdgeOf(const PairReport& pair, const IcpResult& icp) {
 // descriptors missed.
 void AddPredictedEdges(const std::vector<PreparedFrame>& prepared, const FrameRegistrationOptions& o,
                        const PoseGraphResult& graph, std::vector<PairReport>* pairs, std::vector<PoseGraphEdge>* edges,
-                       std::vector<IcpResult>* icp_of_edge, Progress& progress) {
+                       std::vector<IcpResult>* icp_of_edge, double min_overlap, Progress& progress) {
   std::vector<int> todo;
   for (std::size_t k = 0; k < pairs->size(); ++k) {
     const PairReport& p = (*pairs)[k];
@@ -91,17 +92,17 @@ void AddPredictedEdges(const std::vector<PreparedFrame>& prepared, const FrameRe
     PairReport& p = (*pairs)[todo[t]];
     const Eigen::Isometry3d predicted = graph.model_from_frame[p.i].inverse() * graph.model_from_frame[p.j];
     // Only pairs the graph already brings close: quick overlap test at the coarse level first.
-    if (Overlap(prepared[p.j].coarse->cloud, prepared[p.i].coarse->tree, predicted, 2 * o.feature_voxel_mm, 4) < o.min_overlap)
+    if (Overlap(prepared[p.j].coarse->cloud, prepared[p.i].coarse->tree, predicted, 2 * o.feature_voxel_mm, 4) < min_overlap)
       continue;
     IcpOptions icp_options = o.icp;
-    icp_options.abandon_below_fitness = o.min_overlap;  // as for the pairs: no edge, no fine levels
+    icp_options.abandon_below_fitness = min_overlap;  // as for the pairs: no edge, no fine levels
     const IcpResult icp = RefineIcpPrepared(prepared[p.j].target_ptrs, prepared[p.i].target_ptrs, predicted, icp_options);
     const double agreement = ColorAgreement(prepared[p.j], prepared[p.i], icp.target_from_source, o);
     std::lock_guard guard(lock);
     p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms, p.color_agreement = agreement;
     p.target_from_source = icp.target_from_source;
     p.color_agreement_limit = ColorAgreementLimit(prepared[p.j], prepared[p.i], o);
-    if (Acceptable(icp, agreement, p.color_agreement_limit, o)) {
+    if (Acceptable(icp, agreement, p.color_agreement_limit, o, min_overlap)) {
       p.accepted = true;
       edges->push_back(EdgeOf(p, icp));
       icp_of_edge->push_back(icp);
@@ -124,6 +125,7 @@ std::string FrameRegistrationOptions::Validate() const {
       return "icp.levels need voxel_mm > 0.01, max_distance_mm > 0, max_iterations >= 1 and stop thresholds >= 0";
   if (!(icp.color_weight >= 0 && icp.color_weight < 1)) return "icp.color_weight must be in [0, 1)";
   if (!(min_overlap > 0 && min_overlap <= 1)) return "min_overlap must be in (0, 1]";
+  if (!(weak_link_min_overlap >= 0 && weak_link_min_overlap <= 1)) return "weak_link_min_overlap must be in [0, 1]";
   if (!(max_edge_rms_mm > 0)) return "max_edge_rms_mm must be positive";
   if (!(min_edge_color_agreement >= 0 && min_edge_color_agreement <= 1)) return "min_edge_color_agreement must be in [0, 1]";
   if (!(color_disagreement_factor >= 0)) return "color_disagreement_factor must not be negative";
@@ -195,7 +197,7 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms, p.color_agreement = agreement;
     p.target_from_source = icp.target_from_source;
     p.color_agreement_limit = ColorAgreementLimit(source, target, o);
-    if (worth && Acceptable(icp, agreement, p.color_agreement_limit, o)) {
+    if (worth && Acceptable(icp, agreement, p.color_agreement_limit, o, o.min_overlap)) {
       p.accepted = true;
       edges.push_back(EdgeOf(p, icp));
       icp_of_edge.push_back(icp);
@@ -231,10 +233,16 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
   };
   progress.Report("pose graph", 0, 1);
   result.graph = solve();
-  AddPredictedEdges(prepared, o, result.graph, &result.pairs, &edges, &icp_of_edge, progress);
+  AddPredictedEdges(prepared, o, result.graph, &result.pairs, &edges, &icp_of_edge, o.min_overlap, progress);
   for (auto& e : edges) e.kept = true;  // every edge gets a fresh say in the final solve
   progress.Report("pose graph", 0, 1);
   result.graph = solve();
+  if (o.weak_link_min_overlap > 0 && o.weak_link_min_overlap < o.min_overlap) {
+    AddPredictedEdges(prepared, o, result.graph, &result.pairs, &edges, &icp_of_edge, o.weak_link_min_overlap, progress);
+    for (auto& e : edges) e.kept = true;
+    progress.Report("pose graph", 0, 1);
+    result.graph = solve();
+  }
 
   result.seconds_graph = SecondsSince(stage_start);
   result.model_from_frame = result.graph.model_from_frame;

@@ -9,6 +9,8 @@
 #include "core/registration/global_alignment.h"
 #include "core/registration/icp.h"
 #include "core/registration/kabsch.h"
+#include "core/registration/local_quadric.h"
+#include "core/registration/point_tree.h"
 #include "core/registration/pose_graph.h"
 #include "core/registration/support_removal.h"
 #include "tests/core/registration_fixtures.h"
@@ -121,6 +123,30 @@ TEST_F(PairAlignment, IcpFromTheInitialAlignmentReachesTheFloor) {
   EXPECT_GT(r.fitness, 0.3);
   EXPECT_LT(r.rms_mm, 0.06);
   EXPECT_NEAR(r.gain, 1 / 0.75, 0.05);  // the photometric term's exposure gain
+}
+
+// A cap of an exact sphere (radius 25 mm, 0.5 mm grid): a point on the sphere 0.3 mm beside a
+// sample lies d^2 / 2R = 1.8 micrometres below that sample's tangent plane, but on its quadric;
+// a point 10 micrometres outside the sphere is 10 micrometres from the quadric.
+TEST(LocalQuadric, MeasuresTheDistanceToTheCurvedSurfaceNotToItsTangentPlane) {
+  const double radius_mm = 25;
+  PointCloud cap;
+  for (double x = -8; x <= 8; x += 0.5)
+    for (double y = -8; y <= 8; y += 0.5)
+      cap.positions_mm.push_back((radius_mm * Eigen::Vector3d(x, y, radius_mm).normalized()).cast<float>());
+  EstimateNormals(&cap, {16, Eigen::Vector3f(0, 0, 500)});
+  const PointTree tree(cap.positions_mm);
+  const std::vector<LocalQuadric> quadrics = FitLocalQuadrics(cap, tree);
+  float d2 = 0;
+  const std::int32_t q = tree.Nearest(Eigen::Vector3f(1.0f, 1.0f, 25.0f), &d2);
+  ASSERT_GE(q, 0);
+  const Eigen::Vector3d qp = cap.positions_mm[q].cast<double>(), n = cap.normals[q].cast<double>();
+  const Eigen::Vector3d beside = radius_mm * (qp + 0.3 * n.cross(Eigen::Vector3d::UnitX()).normalized()).normalized();
+  Eigen::Vector3d gradient;
+  EXPECT_NEAR(n.dot(beside - qp), -0.3 * 0.3 / (2 * radius_mm), 2e-4);  // the plane's bias, for scale
+  EXPECT_NEAR(QuadricResidual(quadrics[q], qp, n, beside, &gradient), 0.0, 2e-4);
+  EXPECT_NEAR(QuadricResidual(quadrics[q], qp, n, beside * (1 + 0.01 / radius_mm), &gradient), 0.01, 3e-4);
+  EXPECT_GT(gradient.normalized().dot(beside.normalized()), 0.999);  // along the sphere's normal there
 }
 
 TEST(PoseGraph, ClosesTheLoopAndDropsAWrongEdge) {
