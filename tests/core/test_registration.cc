@@ -143,7 +143,9 @@ TEST(LocalQuadric, MeasuresTheDistanceToTheCurvedSurfaceNotToItsTangentPlane) {
   const Eigen::Vector3d qp = cap.positions_mm[q].cast<double>(), n = cap.normals[q].cast<double>();
   const Eigen::Vector3d beside = radius_mm * (qp + 0.3 * n.cross(Eigen::Vector3d::UnitX()).normalized()).normalized();
   Eigen::Vector3d gradient;
-  EXPECT_NEAR(n.dot(beside - qp), -0.3 * 0.3 / (2 * radius_mm), 2e-4);  // the plane's bias, for scale
+  // For scale: the point lies that far below the true tangent plane at q (the estimated normal
+  // is tilted a little; the quadric's linear terms take that up).
+  EXPECT_NEAR(qp.normalized().dot(beside - qp), -0.3 * 0.3 / (2 * radius_mm), 2e-4);
   EXPECT_NEAR(QuadricResidual(quadrics[q], qp, n, beside, &gradient), 0.0, 2e-4);
   EXPECT_NEAR(QuadricResidual(quadrics[q], qp, n, beside * (1 + 0.01 / radius_mm), &gradient), 0.01, 3e-4);
   EXPECT_GT(gradient.normalized().dot(beside.normalized()), 0.999);  // along the sphere's normal there
