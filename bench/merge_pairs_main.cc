@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     std::vector<core::PointCloud> frames;
     for (const auto& r : manifest.frames) frames.push_back(core::ReadPly(project + "/" + r.file));
     core::FrameRegistrationOptions options;
-    // --plane: the point-to-plane distance on the finest level too, as before local_quadric.h.
+    // --plane: the point-to-plane distance on the finest level too (the default of the merge).
     options.icp.point_to_quadric = argc < 4 || std::string(argv[3]) != "--plane";
     const std::vector<core::PointCloud> objects = core::ObjectPoints(frames, options);
     std::vector<Levels> levels;

@@ -53,9 +53,11 @@ struct IcpOptions {
   // coarse level. 0: every level runs.
   double abandon_below_fitness = 0;
   bool drop_boundary_pairs = true;   // drop pairs with a point on either cloud's edge
-  // On the finest level, distances to each target point's local quadric instead of its tangent plane (local_quadric.h:
-  // the plane's curvature bias turned pairs of a smooth ellipsoid by tenths of a degree).
-  bool point_to_quadric = true;
+  // On the finest level, distances to each target point's local quadric instead of its tangent
+  // plane (local_quadric.h). Off by default: it took the pebble's worst frame from 0.19-0.23 to
+  // 0.12-0.18 degrees, but on the sparse 7-frame project (every third laser step) it made the
+  // worst 0.045 -> 0.127 degrees (docs/merging.md).
+  bool point_to_quadric = false;
 };
 
 struct IcpResult {
