@@ -41,8 +41,10 @@ struct FrameRegistrationOptions {
   // After the graph is solved, pairs it puts in smaller overlap (down to this share) are refined
   // from its prediction and join it as edges when they meet the other limits: the upright and
   // the flipped frames of a smooth body share only a band around it, and a few low-overlap pairs
-  // across that band were all that tied the two halves (docs/merging.md). 0: off.
-  double weak_link_min_overlap = 0.1;
+  // across that band were all that tied the two halves (docs/merging.md). 0: off. Off by
+  // default: with point_to_quadric it helped (pebble 0.127 -> 0.124 deg, vase 0.076 -> 0.064),
+  // alone it made pebble seed 1 worse (0.190 -> 0.203 deg).
+  double weak_link_min_overlap = 0;
   // ... a point-to-plane RMS below this (right pairs of the simulated rig: under 0.015 mm at
   // full density, under 0.05 mm with every third laser step; docs/merging.md) ...
   double max_edge_rms_mm = 0.06;
