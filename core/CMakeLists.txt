@@ -74,6 +74,7 @@ colorscan_library(colorscan_core
   registration/cloud_geometry.cc
   registration/features.cc
   registration/color_agreement.cc
+  registration/self_depth_noise.cc
   registration/frame_registration.cc
   registration/global_alignment.cc
   registration/icp.cc

@@ -69,7 +69,7 @@ void WriteRegistrationJson(const std::string& path, const MergeResult& r) {
     if (p.fitness > 0)
       pairs.push_back({{"target", p.i}, {"source", p.j}, {"accepted", p.accepted}, {"fitness", p.fitness}, {"rms_mm", p.rms_mm},
                        {"color_rms", p.color_rms}, {"color_agreement", p.color_agreement}, {"kept", p.kept},
-                       {"color_agreement_limit", p.color_agreement_limit},
+                       {"color_agreement_limit", p.color_agreement_limit}, {"rms_limit_mm", p.rms_limit_mm},
                        {"target_from_source", MatrixJson(p.target_from_source.matrix())}});
   nlohmann::json root = {{"format", "colorscan-registration"}, {"version", 1}, {"frames", frames}, {"pairs", pairs},
                          {"edges_kept", r.registration.graph.edges_kept},

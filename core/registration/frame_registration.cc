@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <mutex>
 
 #include "core/common/errors.h"
 #include "core/registration/cloud_geometry.h"
+#include "core/registration/self_depth_noise.h"
 
 namespace colorscan::core {
 namespace {
@@ -22,6 +24,7 @@ struct PreparedFrame {
   const IcpTarget* coarse = nullptr;                // the cloud (with normals) and tree features use
   Features features;
   double self_color_disagreement = 0;               // SelfColorDisagreement of the finest level
+  double self_depth_noise_mm = 0;                   // SelfDepthNoiseMm of the finest level
 };
 
 PointCloud WithNormals(const PointCloud& object, float voxel_mm, const FrameRegistrationOptions& o) {
@@ -45,6 +48,7 @@ void Prepare(const PointCloud& object, const FrameRegistrationOptions& o, Prepar
   }
   p->features = ComputeFeatures(p->coarse->cloud, o.features);
   p->self_color_disagreement = SelfColorDisagreement(*p->targets.back());
+  p->self_depth_noise_mm = SelfDepthNoiseMm(*p->targets.back());
 }
 
 // NeighbourhoodColorAgreement at the finest level, within that level's reach.
@@ -60,10 +64,16 @@ double ColorAgreementLimit(const PreparedFrame& source, const PreparedFrame& tar
   return 1.0 - std::max(1.0 - o.min_edge_color_agreement, o.color_disagreement_factor * own);
 }
 
-bool Acceptable(const IcpResult& r, double color_agreement, double color_agreement_limit, const FrameRegistrationOptions& o,
-                double min_overlap) {
-  return r.fitness >= min_overlap && r.rms_mm <= o.max_edge_rms_mm && r.color_rms <= o.max_edge_color_rms &&
-         color_agreement >= color_agreement_limit;
+// The ICP RMS a pair of these frames may have (FrameRegistrationOptions): two frames with depth
+// noise s and t fit each other no better than about hypot(s, t).
+double EdgeRmsLimit(const PreparedFrame& source, const PreparedFrame& target, const FrameRegistrationOptions& o) {
+  return std::max(o.max_edge_rms_mm,
+                  o.edge_rms_noise_factor * std::hypot(source.self_depth_noise_mm, target.self_depth_noise_mm));
+}
+
+bool Acceptable(const IcpResult& r, const PairReport& p, const FrameRegistrationOptions& o, double min_overlap) {
+  return r.fitness >= min_overlap && r.rms_mm <= p.rms_limit_mm && r.color_rms <= o.max_edge_color_rms &&
+         p.color_agreement >= p.color_agreement_limit;
 }
 
 PoseGraphEdge EdgeOf(const PairReport& pair, const IcpResult& icp) {
@@ -102,7 +112,8 @@ void AddPredictedEdges(const std::vector<PreparedFrame>& prepared, const FrameRe
     p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms, p.color_agreement = agreement;
     p.target_from_source = icp.target_from_source;
     p.color_agreement_limit = ColorAgreementLimit(prepared[p.j], prepared[p.i], o);
-    if (Acceptable(icp, agreement, p.color_agreement_limit, o, min_overlap)) {
+    p.rms_limit_mm = EdgeRmsLimit(prepared[p.j], prepared[p.i], o);
+    if (Acceptable(icp, p, o, min_overlap)) {
       p.accepted = true;
       edges->push_back(EdgeOf(p, icp));
       icp_of_edge->push_back(icp);
@@ -127,6 +138,7 @@ std::string FrameRegistrationOptions::Validate() const {
   if (!(min_overlap > 0 && min_overlap <= 1)) return "min_overlap must be in (0, 1]";
   if (!(weak_link_min_overlap >= 0 && weak_link_min_overlap <= 1)) return "weak_link_min_overlap must be in [0, 1]";
   if (!(max_edge_rms_mm > 0)) return "max_edge_rms_mm must be positive";
+  if (!(edge_rms_noise_factor >= 0 && edge_rms_noise_factor < 100)) return "edge_rms_noise_factor must be in [0, 100)";
   if (!(min_edge_color_agreement >= 0 && min_edge_color_agreement <= 1)) return "min_edge_color_agreement must be in [0, 1]";
   if (!(color_disagreement_factor >= 0)) return "color_disagreement_factor must not be negative";
   if (color_agreement_neighbours < 1 || color_agreement_neighbours > 64) return "color_agreement_neighbours must be in [1, 64]";
@@ -209,7 +221,8 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     p.fitness = icp.fitness, p.rms_mm = icp.rms_mm, p.color_rms = icp.color_rms, p.color_agreement = agreement;
     p.target_from_source = icp.target_from_source;
     p.color_agreement_limit = ColorAgreementLimit(source, target, o);
-    if (worth && Acceptable(icp, agreement, p.color_agreement_limit, o, o.min_overlap)) {
+    p.rms_limit_mm = EdgeRmsLimit(source, target, o);
+    if (worth && Acceptable(icp, p, o, o.min_overlap)) {
       p.accepted = true;
       edges.push_back(EdgeOf(p, icp));
       icp_of_edge.push_back(icp);

@@ -49,6 +49,11 @@ struct FrameRegistrationOptions {
   // ... a point-to-plane RMS below this (right pairs of the simulated rig: under 0.015 mm at
   // full density, under 0.05 mm with every third laser step; docs/merging.md) ...
   double max_edge_rms_mm = 0.06;
+  // ... or below this x hypot of the two frames' own depth noise (SelfDepthNoiseMm), where that
+  // is larger. With speckle (sim: about 0.05 mm a frame, limit about 0.11 mm) right pairs of the
+  // demo fit to 0.066-0.089 mm, wrong ones 0.136 mm and more (docs/merging.md); on sim:ideal
+  // (0.005-0.025 mm a frame, the sparser the more) the limit stays max_edge_rms_mm.
+  double edge_rms_noise_factor = 1.5;
   double max_edge_color_rms = 0.12;    // ... a luminance RMS below this (0..1) ...
   // ... and at least this share of its overlapping points agreeing in color with one of their
   // nearest partners (NeighbourhoodColorAgreement), else it is no edge: a half turn of a nearly
@@ -80,6 +85,7 @@ struct PairReport {
   double fitness = 0, rms_mm = 0, color_rms = 0;
   double color_agreement = 1;          // NeighbourhoodColorAgreement (1 without colors)
   double color_agreement_limit = 0;    // what this pair needed (min_edge_color_agreement, relaxed)
+  double rms_limit_mm = 0;             // the ICP RMS it could have (max_edge_rms_mm, relaxed)
   bool accepted = false, kept = false;
   bool seeded = false;                 // ICP started from the turntable's seed, and the seed held
   Eigen::Isometry3d target_from_source = Eigen::Isometry3d::Identity();  // the ICP result

@@ -26,7 +26,7 @@ colorscan_test(test_core
 target_compile_definitions(test_core PRIVATE COLORSCAN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 # Registration and fusion on synthetic views of the simulator's figurine (known transforms).
 colorscan_test(test_registration
-  SOURCES test_registration.cc test_fusion.cc test_sparse_tsdf.cc test_mesh_topology.cc
+  SOURCES test_registration.cc test_fusion.cc test_sparse_tsdf.cc test_mesh_topology.cc test_self_depth_noise.cc
   LIBS colorscan_hardware colorscan_core
   LABELS core)
 # The session log alone (it links only colorscan_log), so it also builds quickly under ThreadSanitizer.

@@ -58,14 +58,16 @@ class MergeViewTest : public ::testing::Test {
     root_ = new std::string((fs::temp_directory_path() / ("colorscan_ui_merge_" + std::to_string(::getpid()))).string());
     fs::remove_all(*root_);
     fs::create_directories(*root_);
-    hw::Rig rig = hw::OpenRig("sim");
+    // sim:ideal: with speckle (sim) these three sparse frames 47 degrees apart no longer find
+    // their first alignment (docs/merging.md, "Speckle"); the merge view, not that, is tested here.
+    hw::Rig rig = hw::OpenRig("sim:ideal");
     app::ScanOptions scan;
     scan.frames = kFrames;
     scan.project_dir = *root_ + "/template";
     scan.frame.step_stride = 2;  // at 4 the lines are too far apart for frames 47 degrees apart to register
     app::PrepareOutputDirectory(scan.project_dir, false);
     core::SilentProgress progress;
-    app::ScanProject(rig, rig.simulation->true_calibration(), "sim", "simulator truth", scan, progress);
+    app::ScanProject(rig, rig.simulation->true_calibration(), "sim:ideal", "simulator truth", scan, progress);
   }
   static void TearDownTestSuite() {
     fs::remove_all(*root_);
