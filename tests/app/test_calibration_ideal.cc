@@ -8,14 +8,11 @@
 #include <filesystem>
 
 #include "app/calibration/sim_calibration.h"
-#include "app/evaluation/ground_truth.h"
-#include "app/project/project.h"
-#include "app/scan/scan_session.h"
 #include "core/calibration/two_plane_target.h"
 #include "core/common/progress.h"
-#include "core/io/ply.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
+#include "tests/app/frame_scan_rms.h"
 
 namespace colorscan::app {
 namespace {
@@ -35,19 +32,10 @@ TEST(CalibrationOnSimIdeal, ScanWithTheMeasuredCalibrationIsWithinFiveHundredths
   ASSERT_TRUE(CalibrateLaserOnSim(rig, options, progress, &calibration, &laser));
 
   const std::string dir = (fs::temp_directory_path() / ("colorscan_calideal_" + std::to_string(::getpid()))).string();
-  fs::remove_all(dir);
-  PrepareOutputDirectory(dir, false);
-  ScanOptions scan;
-  scan.frames = 1;
-  scan.project_dir = dir;
-  scan.frame.step_stride = 2;
-  ScanProject(rig, calibration, "sim:ideal", "test", scan, progress);
-  const GroundTruth truth = ReadGroundTruth(dir + "/ground_truth");
-  const double rms_mm = MeasureFrame(core::ReadPly(dir + "/frames/frame_000.ply"), truth, 0).surface_rms_mm;
+  const double rms_mm = colorscan::testing::ScanSurfaceRmsMm(rig, calibration, "sim:ideal", dir);
   std::printf("sim:ideal, measured calibration: surface RMS %.4f mm\n", rms_mm);
   RecordProperty("surface_rms_mm", std::to_string(rms_mm));
   EXPECT_LT(rms_mm, 0.05);
-  fs::remove_all(dir);
 }
 
 }  // namespace

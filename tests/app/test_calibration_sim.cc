@@ -24,6 +24,7 @@
 #include "core/io/ply.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
+#include "tests/app/frame_scan_rms.h"
 
 namespace colorscan::app {
 namespace {
@@ -34,23 +35,6 @@ constexpr int kLaserStride = 2;
 
 double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(std::abs(a.normalized().dot(b.normalized())), 0.0, 1.0)) * 180 / M_PI;
-}
-
-// Surface RMS of one frame scanned with `calibration` (every 2nd step), against the truth.
-double ScanSurfaceRmsMm(hw::Rig& rig, const core::Calibration& calibration, const std::string& dir) {
-  fs::remove_all(dir);
-  PrepareOutputDirectory(dir, false);
-  ScanOptions options;
-  options.frames = 1;
-  options.project_dir = dir;
-  options.frame.step_stride = 2;
-  core::SilentProgress progress;
-  ScanProject(rig, calibration, "sim", "test", options, progress);
-  const GroundTruth truth = ReadGroundTruth(dir + "/ground_truth");
-  const core::PointCloud cloud = core::ReadPly(dir + "/frames/frame_000.ply");
-  const double rms = MeasureFrame(cloud, truth, 0).surface_rms_mm;
-  fs::remove_all(dir);
-  return rms;
 }
 
 class CalibrationOnSim : public ::testing::Test {
@@ -271,8 +255,8 @@ TEST_F(CalibrationOnSim, ModelIsChosenOnlyWhenItPredictsHeldOutStepsBetter) {
 
 TEST_F(CalibrationOnSim, ScanWithTheMeasuredCalibrationIsWithinTwentyPercentOfTheTrueOne) {
   const std::string base = (fs::temp_directory_path() / ("colorscan_calscan_" + std::to_string(::getpid()))).string();
-  const double measured = ScanSurfaceRmsMm(*rig_, calibration_, base + "_measured");
-  const double true_calibration = ScanSurfaceRmsMm(*rig_, truth(), base + "_truth");
+  const double measured = colorscan::testing::ScanSurfaceRmsMm(*rig_, calibration_, "sim", base + "_measured");
+  const double true_calibration = colorscan::testing::ScanSurfaceRmsMm(*rig_, truth(), "sim", base + "_truth");
   std::cout << "surface RMS: measured calibration " << measured << " mm, true calibration " << true_calibration
             << " mm\n";
   RecordProperty("measured_over_true", std::to_string(measured / true_calibration));
