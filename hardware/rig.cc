@@ -40,6 +40,7 @@ Rig MakeSimRig(sim::SimRigConfig config, const RigOptions& options, const sim::S
     faults->BeforeReopenCamera();
     return std::make_unique<sim::SimCamera>(world, faults);
   };
+  rig.check_limits = world->rig().check_limits;
   rig.simulation = world;
   return rig;
 }

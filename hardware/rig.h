@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/calibration/calibration.h"
+#include "core/evaluation/artifact.h"
 #include "hardware/devices.h"
 
 namespace colorscan::hw {
@@ -45,6 +46,9 @@ struct Rig {
   // since it was last homed (an open-loop stepper cannot tell otherwise); empty where the
   // stepper has no home switch. The scan calls it after each sweep, before saving the frame.
   std::function<void()> check_stepper_home;
+  // The rig's acceptance limits for the calibration check (VDI/VDE 2634 part 2's maximum
+  // permissible errors, from its datasheet: the rig file's "check_limits"); unset: none stated.
+  core::ArtifactMpe check_limits;
   // Set for simulated rigs only: the world behind the devices, for ground truth. Processing
   // code never reads it.
   std::shared_ptr<sim::SimWorld> simulation;

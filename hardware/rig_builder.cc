@@ -43,6 +43,7 @@ Rig BuildHardwareRig(const HardwareRigConfig& config, gpio::LineProvider& lines,
   rig.name = config.name;
   rig.grab_timeout = config.grab_timeout;
   rig.watchdog_timeout = config.watchdog_timeout;
+  rig.check_limits = config.check_limits;
   // The laser first, so its line is driven off before anything else moves.
   if (config.laser_enable) {
     auto laser = std::make_unique<gpio::GpioLaser>(gpio::GpioLaserOptions{*config.laser_enable, config.laser_interlock},

@@ -1,6 +1,7 @@
 #include "hardware/rig_config.h"
 
 #include "core/common/errors.h"
+#include "core/evaluation/check_limits_json.h"
 #include "core/io/json_fields.h"
 
 namespace colorscan::hw {
@@ -153,7 +154,8 @@ HardwareRigConfig ParseHardwareRig(const std::string& text, const std::string& s
   const JsonFields f(source);
   const Json root = f.Parse(text);
   CheckKnownKeys(f, root, "(top level)",
-                 {"format", "version", "name", "comment", "camera", "laser", "stepper", "filter", "turntable", "safety"});
+                 {"format", "version", "name", "comment", "camera", "laser", "stepper", "filter", "turntable", "safety",
+                  "check_limits"});
   if (f.String(f.Get(root, "format", ""), "format") != "colorscan-rig") f.Fail("format", "\"colorscan-rig\"");
   if (f.Integer(f.Get(root, "version", ""), "version", 0, 1000) != 1) f.Fail("version", "1");
   HardwareRigConfig rig;
@@ -211,6 +213,7 @@ HardwareRigConfig ParseHardwareRig(const std::string& text, const std::string& s
                                          "), or a slow picture would trip the watchdog");
     }
   }
+  if (root.contains("check_limits")) rig.check_limits = core::ParseCheckLimits(f, root["check_limits"], "check_limits");
   const bool scans = rig.laser_enable || rig.stepper || rig.filter;
   if (scans && !(rig.laser_enable && rig.stepper && rig.filter && rig.camera))
     f.Fail(rig.laser_enable ? (rig.stepper ? (rig.filter ? "camera" : "filter") : "stepper") : "laser",

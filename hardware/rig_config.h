@@ -10,6 +10,7 @@
 #include "hardware/aravis/aravis_camera.h"
 #include "hardware/gpio/gpio_lines.h"
 #include "hardware/gpio/gpio_stepper.h"
+#include "core/evaluation/artifact.h"
 #include "hardware/rig.h"
 
 namespace colorscan::hw {
@@ -41,6 +42,7 @@ struct HardwareRigConfig {
   std::optional<FilterConfig> filter;
   std::optional<TurntableConfig> turntable;  // absent: the operator turns the object
   std::chrono::milliseconds watchdog_timeout{3000};  // default: grab_timeout + 1 s; must exceed it
+  core::ArtifactMpe check_limits;  // "check_limits": the datasheet's acceptance limits of the check
 };
 
 // True when the rig JSON names a backend other than "sim" for some device.

@@ -34,6 +34,15 @@ std::string Millimetres(double value_mm) {
   return text;
 }
 
+// The rig's limit for a figure, else the artifact file's, with where it came from.
+CheckFigure Figure(const ArtifactCheckReport& r, std::string symbol, std::string name, double value_mm,
+                   std::optional<double> core::ArtifactMpe::*limit) {
+  CheckFigure figure{std::move(symbol), std::move(name), value_mm, r.rig_limits.*limit, ""};
+  if (figure.mpe_mm) figure.limit_source = "rig " + r.rig_name;
+  else if ((figure.mpe_mm = r.artifact.mpe.*limit)) figure.limit_source = "artifact " + r.artifact.name;
+  return figure;
+}
+
 void SummarizeSphereBar(ArtifactCheckReport& r) {
   std::vector<double> form, size, spacing;
   for (const auto& position : r.sphere_bar) {
@@ -42,16 +51,16 @@ void SummarizeSphereBar(ArtifactCheckReport& r) {
   }
   double largest_form = 0;
   for (double v : form) largest_form = std::max(largest_form, v);
-  const core::ArtifactMpe& mpe = r.artifact.mpe;
-  r.figures.push_back({"PF", "probing error form", largest_form, mpe.probing_form_mm});
-  r.figures.push_back({"PS", "probing error size", LargestMagnitude(size), mpe.probing_size_mm});
-  r.figures.push_back({"SD", "sphere-spacing error", LargestMagnitude(spacing), mpe.sphere_spacing_mm});
+  using M = core::ArtifactMpe;
+  r.figures.push_back(Figure(r, "PF", "probing error form", largest_form, &M::probing_form_mm));
+  r.figures.push_back(Figure(r, "PS", "probing error size", LargestMagnitude(size), &M::probing_size_mm));
+  r.figures.push_back(Figure(r, "SD", "sphere-spacing error", LargestMagnitude(spacing), &M::sphere_spacing_mm));
 }
 
 void SummarizePlate(ArtifactCheckReport& r) {
   std::vector<double> flatness;
   for (const auto& position : r.plate) flatness.push_back(position.flatness_error_mm);
-  r.figures.push_back({"F", "flatness measurement error", LargestMagnitude(flatness), r.artifact.mpe.flatness_mm});
+  r.figures.push_back(Figure(r, "F", "flatness measurement error", LargestMagnitude(flatness), &core::ArtifactMpe::flatness_mm));
 }
 
 nlohmann::json SphereJson(const core::SphereFigures& s) {
@@ -83,6 +92,8 @@ ArtifactCheckReport RunArtifactCheck(hw::Rig& rig, const core::Calibration& cali
   if (!rig.positioner) throw core::InputError("rig " + rig.name + " has no object positioner");
   ArtifactCheckReport report;
   report.artifact = artifact;
+  report.rig_name = rig.name;
+  report.rig_limits = rig.check_limits;
   report.outlier_share = options.fit.outlier_share;
   for (int position = 0; position < options.positions; ++position) {
     progress.Report("check: position " + std::to_string(position + 1) + "/" + std::to_string(options.positions),
@@ -129,7 +140,8 @@ std::string CheckReportText(const ArtifactCheckReport& r) {
         << " points (" << r.plate[i].points_removed << " removed as 0.3 % outliers)\n";
   for (const auto& f : r.figures) {
     out << "  " << f.symbol << " (" << f.name << "): " << Millimetres(f.value_mm);
-    if (f.mpe_mm) out << "  limit " << *f.mpe_mm << " mm: " << (f.Passed() ? "pass" : "FAIL");
+    if (f.mpe_mm) out << "  limit " << *f.mpe_mm << " mm (" << f.limit_source << "): " << (f.Passed() ? "pass" : "FAIL");
+    else out << "  no limit stated (the rig file's check_limits)";
     out << "\n";
   }
   out << "check: " << (r.Passed() ? "passed" : r.cancelled ? "cancelled" : "FAILED") << "\n";
@@ -148,7 +160,7 @@ std::string CheckReportJson(const ArtifactCheckReport& r) {
   nlohmann::json figures = nlohmann::json::object();
   for (const auto& f : r.figures) {
     figures[f.symbol] = {{"name", f.name}, {"value_mm", f.value_mm}, {"passed", f.Passed()}};
-    if (f.mpe_mm) figures[f.symbol]["mpe_mm"] = *f.mpe_mm;
+    if (f.mpe_mm) figures[f.symbol]["mpe_mm"] = *f.mpe_mm, figures[f.symbol]["limit_source"] = f.limit_source;
   }
   const nlohmann::json root{{"format", "colorscan-check"}, {"version", 1},
                             {"guideline", "VDI/VDE 2634 part 2"}, {"artifact", r.artifact.name},

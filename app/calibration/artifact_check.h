@@ -1,8 +1,9 @@
 #pragma once
 // The calibration check (docs/calibration.md, "Checking a calibration"): the rig scans a known
 // artifact (a sphere bar or a flat plate) in a few positions and reports the acceptance figures
-// of VDI/VDE 2634 part 2 (core/evaluation/vdi2634.h) against the artifact's maximum permissible
-// errors. The CLI (`colorscan-cli check`) and the GUI's check wizard drive this engine.
+// of VDI/VDE 2634 part 2 (core/evaluation/vdi2634.h) against the rig's acceptance limits (its
+// datasheet's maximum permissible errors, hw::Rig::check_limits), or the artifact file's where
+// the rig states none. The CLI (`colorscan-cli check`) and the GUI's check wizard drive this engine.
 
 #include <optional>
 #include <string>
@@ -32,12 +33,15 @@ struct CheckFigure {
   std::string symbol;  // "PF", "PS", "SD", "F"
   std::string name;    // "probing error form", ...
   double value_mm = 0;
-  std::optional<double> mpe_mm;  // the artifact's limit, when it states one
+  std::optional<double> mpe_mm;  // the rig's limit, else the artifact file's, when one is stated
+  std::string limit_source;      // "rig NAME" or "artifact NAME"; empty without a limit
   bool Passed() const { return !mpe_mm || std::abs(value_mm) <= *mpe_mm; }
 };
 
 struct ArtifactCheckReport {
   core::CheckArtifact artifact;
+  std::string rig_name;
+  core::ArtifactMpe rig_limits;  // the rig's acceptance limits (they come before the artifact's)
   std::vector<core::SphereBarFigures> sphere_bar;  // one per position scanned
   std::vector<core::PlateFigures> plate;
   std::vector<CheckFigure> figures;

@@ -90,8 +90,8 @@ void AddCheckCommand(CLI::App& app, Runner& run) {
       ->capture_default_str();
   check->add_option("--calibration", args->calibration, "CAL.json (may be left out only for a simulated rig)");
   check->add_option("--artifact", args->artifact,
-                    "sphere-bar, flat-plate or an artifact JSON (its certificate and limits); default: the "
-                    "simulated rig's artifact");
+                    "sphere-bar, flat-plate or an artifact JSON (its certificate); default: the simulated rig's "
+                    "artifact. The limits are the rig's (its file's check_limits)");
   check->add_option("--out", args->out, "write the report as JSON to this file");
   check->add_option("--positions", args->positions, "positions of the artifact (frames 0, 1, ...)")
       ->check(CLI::Range(1, 20))

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/common/errors.h"
+#include "core/evaluation/check_limits_json.h"
 #include "core/io/atomic_file.h"
 #include "core/io/json_fields.h"
 
@@ -17,21 +18,9 @@ const char* const kFlatPlateJson =
 #include "flat_plate_artifact.inc"
     ;
 
-std::optional<double> OptionalLimit(const JsonFields& f, const Json& mpe, const char* key) {
-  if (!f.Has(mpe, key)) return std::nullopt;
-  return f.NumberIn(mpe[key], JsonFields::Join("mpe", key), 1e-6, 100);
-}
-
 ArtifactMpe ParseMpe(const JsonFields& f, const Json& root) {
-  ArtifactMpe mpe;
-  if (!f.Has(root, "mpe")) return mpe;
-  const Json& m = root["mpe"];
-  CheckKnownKeys(f, m, "mpe", {"probing_form_mm", "probing_size_mm", "sphere_spacing_mm", "flatness_mm"});
-  mpe.probing_form_mm = OptionalLimit(f, m, "probing_form_mm");
-  mpe.probing_size_mm = OptionalLimit(f, m, "probing_size_mm");
-  mpe.sphere_spacing_mm = OptionalLimit(f, m, "sphere_spacing_mm");
-  mpe.flatness_mm = OptionalLimit(f, m, "flatness_mm");
-  return mpe;
+  if (!f.Has(root, "mpe")) return {};
+  return ParseCheckLimits(f, root["mpe"], "mpe");
 }
 
 void ParseSphereBar(const JsonFields& f, const Json& root, CheckArtifact& a) {
@@ -53,7 +42,22 @@ void ParseFlatPlate(const JsonFields& f, const Json& root, CheckArtifact& a) {
   a.flatness_mm = f.NumberIn(f.Get(root, "flatness_mm", ""), "flatness_mm", 0, 10);
 }
 
+std::optional<double> OptionalLimit(const JsonFields& f, const Json& block, const std::string& path, const char* key) {
+  if (!f.Has(block, key)) return std::nullopt;
+  return f.NumberIn(block[key], JsonFields::Join(path, key), 1e-6, 100);
+}
+
 }  // namespace
+
+ArtifactMpe ParseCheckLimits(const JsonFields& f, const Json& block, const std::string& path) {
+  CheckKnownKeys(f, block, path, {"probing_form_mm", "probing_size_mm", "sphere_spacing_mm", "flatness_mm", "comment"});
+  ArtifactMpe limits;
+  limits.probing_form_mm = OptionalLimit(f, block, path, "probing_form_mm");
+  limits.probing_size_mm = OptionalLimit(f, block, path, "probing_size_mm");
+  limits.sphere_spacing_mm = OptionalLimit(f, block, path, "sphere_spacing_mm");
+  limits.flatness_mm = OptionalLimit(f, block, path, "flatness_mm");
+  return limits;
+}
 
 CheckArtifact ParseCheckArtifact(const std::string& json_text, const std::string& source_name) {
   const JsonFields f(source_name);

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 
 #include "core/common/errors.h"
+#include "core/evaluation/check_limits_json.h"
 #include "core/io/json_fields.h"
 #include "hardware/sim/sim_color_response.h"
 
@@ -156,7 +157,8 @@ SimRigConfig Parse(const std::string& text, const std::string& source, SimRigCon
   const Json root = f.Parse(text);
   CheckKnownKeys(f, root, "(top level)",
                  {"format", "version", "name", "comment", "camera", "laser", "stepper", "filter", "scene", "effects",
-                  "safety", "turntable"});
+                  "safety", "turntable",
+                  "check_limits"});
   if (f.String(f.Get(root, "format", ""), "format") != "colorscan-rig") f.Fail("format", "\"colorscan-rig\"");
   if (f.Integer(f.Get(root, "version", ""), "version", 0, 1000) != 1) f.Fail("version", "1");
   if (root.contains("name")) rig.name = f.String(root["name"], "name");
@@ -190,6 +192,13 @@ SimRigConfig Parse(const std::string& text, const std::string& source, SimRigCon
     if (e.contains("filter_shift")) rig.filter_shift = f.Bool(e["filter_shift"], "effects.filter_shift");
   }
   if (root.contains("safety")) ParseSafety(f, root["safety"], rig);
+  if (root.contains("check_limits")) {
+    // Like every field of a simulated rig file: a limit not stated keeps the default rig's.
+    const core::ArtifactMpe stated = core::ParseCheckLimits(f, root["check_limits"], "check_limits");
+    using M = core::ArtifactMpe;
+    for (auto limit : {&M::probing_form_mm, &M::probing_size_mm, &M::sphere_spacing_mm, &M::flatness_mm})
+      if (stated.*limit) rig.check_limits.*limit = stated.*limit;
+  }
   return rig;
 }
 
@@ -296,6 +305,9 @@ SimRigConfig SimRigByName(const std::string& name) {
   if (name == "sim:ideal") {
     rig.name = "sim-ideal";
     rig.speckle = rig.microstep_error = rig.filter_shift = false;
+    // Without speckle the check's ranges are the rig's systematic errors alone (measured PF
+    // 0.247 mm, F 0.024 mm; docs/calibration.md): the limits chosen for them.
+    rig.check_limits = {0.30, 0.05, 0.10, 0.10};
     return rig;
   }
   // "sim:OBJECT" and "sim:ideal:OBJECT": the same rig scanning another built-in object.

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/calibration/calibration.h"
+#include "core/evaluation/artifact.h"
 #include "hardware/sim/sim_turntable.h"
 
 namespace colorscan::hw::sim {
@@ -98,6 +99,9 @@ struct SimRigConfig {
   int watchdog_ms = 2000;
   // The object (and the support, now the platter) on a turntable instead of turned by hand.
   std::optional<SimTurntableConfig> turntable;
+  // check_limits: the acceptance limits of the calibration check (hw::Rig::check_limits);
+  // sim-default.json states them from the rig's noise, sim:ideal has its own (SimRigByName).
+  core::ArtifactMpe check_limits;
 
   // The exact calibration of this rig (camera, every laser plane of the sweep, color response).
   core::Calibration TrueCalibration() const;

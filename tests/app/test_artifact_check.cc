@@ -84,7 +84,7 @@ TEST(ArtifactCheck, AScaledCalibrationScalesTheSpacingAndTheSize) {
   EXPECT_NEAR(bar.spacing_error_mm, (s - 1) * 90, 0.03);
   for (int i = 0; i < 2; ++i)
     EXPECT_NEAR(bar.spheres[i].size_error_mm, s * (25 + true_bar.spheres[i].size_error_mm) - 25, 0.002);
-  EXPECT_FALSE(r.figures[2].Passed());  // SD 0.18 mm against the certificate's limit of 0.10
+  EXPECT_FALSE(r.figures[2].Passed());  // SD 0.18 mm against sim:ideal's limit of 0.10
   EXPECT_TRUE(reference.figures[2].Passed());
 }
 
@@ -149,6 +149,32 @@ TEST(ArtifactCheck, TrueCalibrationFindsThePlateFlatWhereItIs) {
   EXPECT_GT(r.plate[0].points_used, 5000u);
   ASSERT_EQ(r.figures.size(), 1u);
   EXPECT_EQ(r.figures[0].symbol, "F");
+}
+
+// The rig's acceptance limits judge the figures; an artifact file's limit counts only for a
+// figure the rig states none for; a figure without any limit is reported without a verdict.
+TEST(ArtifactCheck, TheRigsLimitsComeBeforeTheArtifactsAndEachNamesItsSource) {
+  ArtifactCheckReport r;
+  r.rig_name = "lab";
+  r.rig_limits.flatness_mm = 0.05;
+  r.artifact.name = "my-plate";
+  r.artifact.mpe.flatness_mm = 0.5;
+  r.plate.resize(2);
+  r.plate[0].flatness_error_mm = 0.03, r.plate[1].flatness_error_mm = 0.07;
+  SummarizeCheck(r);
+  ASSERT_EQ(r.figures.size(), 1u);
+  EXPECT_EQ(r.figures[0].value_mm, 0.07);
+  EXPECT_EQ(*r.figures[0].mpe_mm, 0.05);
+  EXPECT_EQ(r.figures[0].limit_source, "rig lab");
+  EXPECT_FALSE(r.Passed());  // 0.07 against the rig's 0.05, though the artifact file allows 0.5
+  r.rig_limits.flatness_mm.reset();
+  SummarizeCheck(r);
+  EXPECT_EQ(r.figures[0].limit_source, "artifact my-plate");
+  EXPECT_TRUE(r.Passed());
+  r.artifact.mpe.flatness_mm.reset();
+  SummarizeCheck(r);
+  EXPECT_FALSE(r.figures[0].mpe_mm.has_value());
+  EXPECT_NE(CheckReportText(r).find("no limit stated"), std::string::npos);
 }
 
 TEST(ArtifactCheck, AFigurineIsNoArtifact) {

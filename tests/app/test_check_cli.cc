@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,22 @@ TEST_F(CheckCli, AQuickCheckPrintsAndWritesTheFigures) {
   EXPECT_TRUE(report["passed"].get<bool>());
   EXPECT_LT(std::abs(report["figures"]["SD"]["value_mm"].get<double>()), 0.1);
   EXPECT_EQ(report["figures"]["SD"]["mpe_mm"].get<double>(), 0.10);
+  EXPECT_EQ(report["figures"]["SD"]["limit_source"], "rig sim-ideal");
+}
+
+// sim with speckle is judged by its own limits (sim-default.json's check_limits, from its
+// speckle limit): the plate's flatness, widened by speckle past sim:ideal's 0.10 mm, passes
+// the rig's 0.40 mm. One position, every 4th laser step.
+TEST_F(CheckCli, TheSpeckledRigIsJudgedByItsOwnLimits) {
+  std::string out;
+  const int code = Run("check --rig sim:flat-plate --positions 1 --stride 4 --quiet --out " + Path("report.json"), &out);
+  std::cout << out;
+  ASSERT_EQ(code, 0) << out;
+  const nlohmann::json report = nlohmann::json::parse(Read(Path("report.json")));
+  EXPECT_EQ(report["figures"]["F"]["mpe_mm"].get<double>(), 0.40);
+  EXPECT_EQ(report["figures"]["F"]["limit_source"], "rig sim-default");
+  EXPECT_GT(report["figures"]["F"]["value_mm"].get<double>(), 0.10);
+  EXPECT_NE(out.find("limit 0.4 mm (rig sim-default): pass"), std::string::npos) << out;
 }
 
 }  // namespace

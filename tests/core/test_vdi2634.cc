@@ -126,10 +126,21 @@ TEST(CheckArtifactFile, BuiltinsReadTheirCertificates) {
   EXPECT_EQ(bar.type, CheckArtifact::Type::kSphereBar);
   EXPECT_EQ(bar.sphere_diameters_mm, (std::vector<double>{25.0, 25.0}));
   EXPECT_EQ(bar.center_distance_mm, 90.0);
-  EXPECT_TRUE(bar.mpe.sphere_spacing_mm.has_value());
+  // The acceptance limits belong to the rig (its check_limits), not to the artifact.
+  EXPECT_FALSE(bar.mpe.sphere_spacing_mm.has_value());
   const CheckArtifact plate = CheckArtifactByName("flat-plate");
   EXPECT_EQ(plate.type, CheckArtifact::Type::kFlatPlate);
-  EXPECT_TRUE(plate.mpe.flatness_mm.has_value());
+  EXPECT_FALSE(plate.mpe.flatness_mm.has_value());
+}
+
+TEST(CheckArtifactFile, AnArtifactMayStateItsOwnLimits) {
+  const CheckArtifact plate = ParseCheckArtifact(
+      R"({"format": "colorscan-artifact", "version": 1, "type": "flat-plate", "length_mm": 100, "width_mm": 80,
+          "flatness_mm": 0.002, "mpe": {"flatness_mm": 0.07}})",
+      "plate.json");
+  ASSERT_TRUE(plate.mpe.flatness_mm.has_value());
+  EXPECT_EQ(*plate.mpe.flatness_mm, 0.07);
+  EXPECT_FALSE(plate.mpe.probing_form_mm.has_value());
 }
 
 void ExpectFieldNamed(const std::string& json, const std::string& field) {

@@ -6,6 +6,7 @@ colorscan_test(test_hardware
     test_sim_effects.cc
     test_speckle.cc
     test_sim_gloss.cc
+    test_check_limits.cc
   LIBS colorscan_hardware colorscan_core
   LABELS hardware)
 
