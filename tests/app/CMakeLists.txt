@@ -39,6 +39,11 @@ colorscan_test(test_calibration_ideal SOURCES test_calibration_ideal.cc LIBS col
 colorscan_test(test_calibrate_cli SOURCES test_calibrate_cli.cc LIBS colorscan_app opencv_imgcodecs opencv_imgproc opencv_core LABELS cli)
 target_compile_definitions(test_calibrate_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
 add_dependencies(test_calibrate_cli colorscan-cli)
+# `calibrate turntable` through colorscan-cli on sim:turntable: the axis against ground_truth/turntable.json, bad input.
+colorscan_test(test_calibrate_turntable_cli SOURCES test_calibrate_turntable_cli.cc LIBS colorscan_hardware colorscan_core LABELS cli)
+target_link_libraries(test_calibrate_turntable_cli PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_calibrate_turntable_cli PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")
+add_dependencies(test_calibrate_turntable_cli colorscan-cli)
 # Scans a small project once in its fixture, merges it without its ground truth, then checks it.
 colorscan_test(test_merge_end_to_end SOURCES test_merge_end_to_end.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 target_link_libraries(test_merge_end_to_end PRIVATE nlohmann_json::nlohmann_json)
