@@ -10,16 +10,10 @@
 namespace colorscan::app {
 namespace {
 
-struct Pose {
-  double tilt_axis_deg, tilt_deg;  // the board turned by tilt_deg about an in-plane axis at tilt_axis_deg from x
-  double turn_deg;                 // then turned in its plane
-  double shift_x, shift_y;         // direction of the board's centre, as a share of the picture from its middle
-};
-
 // Strongly tilted boards (Zhang's method learns the focal length and the principal point from
 // the perspective of tilted planes), in the middle, at the edges and in the corners (the
 // distortion is strongest there and must be pinned down by points, not extrapolated).
-constexpr Pose kPoses[] = {
+constexpr PlanarPose kPoses[] = {
     {0, 0, 0, 0, 0},           {0, 60, 0, 0, 0},           {0, -60, 10, 0, 0},        {90, 60, -10, 0, 0},
     {90, -60, 5, 0, 0},        {45, 55, 20, 0.3, 0.3},     {135, 55, -20, -0.3, 0.3}, {45, -55, 30, -0.3, -0.3},
     {135, -55, -30, 0.3, -0.3}, {0, 60, 90, 0, 0.32},      {0, -60, 90, 0, -0.32},    {90, 60, 0, 0.34, 0},
@@ -54,13 +48,17 @@ std::vector<Eigen::Isometry3d> SimPlanarPlacements(const core::PlanarTarget& tar
                                                    int count) {
   if (count < 2 || count > int(std::size(kPoses)))
     throw core::InputError("planar views: from 2 to " + std::to_string(std::size(kPoses)) + " views");
+  return PlanarPlacements(target, truth, std::vector<PlanarPose>(kPoses, kPoses + count));
+}
+
+std::vector<Eigen::Isometry3d> PlanarPlacements(const core::PlanarTarget& target, const core::Calibration& truth,
+                                                const std::vector<PlanarPose>& poses) {
   const core::CameraIntrinsics& camera = truth.camera;
   const Eigen::Vector4d e = target.Extent();
   const Eigen::Vector3d board_centre((e[0] + e[1]) / 2, (e[2] + e[3]) / 2, 0);
   // The board fills about 70 % of the picture's width when it faces the camera.
   std::vector<Eigen::Isometry3d> placements;
-  for (int i = 0; i < count; ++i) {
-    const Pose& pose = kPoses[i];
+  for (const PlanarPose& pose : poses) {
     const Eigen::Vector3d axis(std::cos(Radians(pose.tilt_axis_deg)), std::sin(Radians(pose.tilt_axis_deg)), 0);
     Eigen::Isometry3d camera_from_target = Eigen::Isometry3d::Identity();
     // Circles seen at grazing angles become thin ellipses the grid finder loses: tilted less.

@@ -22,6 +22,18 @@ namespace colorscan::app {
 std::vector<Eigen::Isometry3d> SimPlanarPlacements(const core::PlanarTarget& target, const core::Calibration& truth,
                                                    int count);
 
+// One way to hold the board, as a plan states it.
+struct PlanarPose {
+  double tilt_axis_deg = 0, tilt_deg = 0;  // turned by tilt_deg about an in-plane axis at tilt_axis_deg from x
+  double turn_deg = 0;                     // then turned in its plane
+  double shift_x = 0, shift_y = 0;         // direction of the board's centre, as a share of the picture from its middle
+};
+
+// The board held at each pose, as close to the camera as keeps it wholly in view (plans other
+// than SimPlanarPlacements' are compared with it in test_planar_calibration).
+std::vector<Eigen::Isometry3d> PlanarPlacements(const core::PlanarTarget& target, const core::Calibration& truth,
+                                                const std::vector<PlanarPose>& poses);
+
 struct SimPlanarCalibration {
   std::vector<core::CalibrationView> views;
   core::CameraCalibrationResult result;

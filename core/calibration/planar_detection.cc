@@ -92,6 +92,67 @@ void Circles(const cv::Mat& gray, const PlanarTarget& t, std::vector<cv::Point2f
     centres->clear();
 }
 
+// The picture's white paper level in a marker's square: the median along the middle of the white
+// margin between the marker and the square's edge (board points through the local homography h).
+float MarginWhite(const cv::Mat& float_gray, const cv::Mat& h, const cv::Point2d& centre_mm, double half_mm) {
+  std::vector<cv::Point2f> ring_mm, ring_px;
+  for (int k = 0; k < 64; ++k) {
+    const double a = -half_mm + 2 * half_mm * (k % 16) / 16.0;  // along each side in turn
+    const cv::Point2d along[4] = {{a, -half_mm}, {half_mm, a}, {-a, half_mm}, {-half_mm, -a}};
+    ring_mm.emplace_back(centre_mm + along[k / 16]);
+  }
+  cv::perspectiveTransform(ring_mm, ring_px, h);
+  std::vector<float> values;
+  for (const auto& p : ring_px) {
+    const int x = int(std::lround(p.x)), y = int(std::lround(p.y));
+    if (x >= 0 && y >= 0 && x < float_gray.cols && y < float_gray.rows) values.push_back(float_gray.at<float>(y, x));
+  }
+  if (values.empty()) return -1;
+  std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+
+// The ChArUco picture with every marker painted over in its margin's white, so that the corners
+// can be refined as a chessboard's (smoothed, a window of a third of a square) without the
+// markers' edges pulling them. Each marker is mapped by the homography of the corners found
+// within 2.3 squares of it (at least 4 also for a marker in the board's corner): locally the
+// lens distortion is far below the 1 mm of white that the paint leaves between the marker's
+// grown square and the chessboard squares' edges. Measured against the simulator's truth (24
+// views, default rig): 0.035 px RMS, from 0.166 px with the markers left in (docs/calibration.md).
+cv::Mat WithoutMarkers(const cv::Mat& float_gray, const PlanarTarget& t, const cv::aruco::CharucoBoard& board,
+                       const std::vector<cv::Point2f>& corners, const std::vector<int>& ids) {
+  cv::Mat painted = float_gray.clone();
+  const std::vector<Eigen::Vector3d> points = t.Points();
+  const double margin_mm = (t.square_mm - t.marker_mm) / 2;
+  const double paint_half_mm = t.marker_mm / 2 + 0.6 * margin_mm, ring_half_mm = t.marker_mm / 2 + 0.5 * margin_mm;
+  for (const auto& marker : board.objPoints) {
+    cv::Point2d centre_mm(0, 0);
+    for (const auto& c : marker) centre_mm += cv::Point2d(c.x, c.y) / 4.0;
+    std::vector<cv::Point2f> near_mm, near_px;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const Eigen::Vector3d& x = points[std::size_t(ids[i])];
+      if (std::hypot(x.x() - centre_mm.x, x.y() - centre_mm.y) < 2.3 * t.square_mm)
+        near_mm.emplace_back(float(x.x()), float(x.y())), near_px.push_back(corners[i]);
+    }
+    if (near_mm.size() < 4) continue;
+    const cv::Mat h = cv::findHomography(near_mm, near_px, 0);
+    if (h.empty()) continue;
+    const float white = MarginWhite(float_gray, h, centre_mm, ring_half_mm);
+    if (white < 0) continue;
+    const double d = paint_half_mm;
+    std::vector<cv::Point2f> square_mm = {cv::Point2f(float(centre_mm.x - d), float(centre_mm.y - d)),
+                                          cv::Point2f(float(centre_mm.x + d), float(centre_mm.y - d)),
+                                          cv::Point2f(float(centre_mm.x + d), float(centre_mm.y + d)),
+                                          cv::Point2f(float(centre_mm.x - d), float(centre_mm.y + d))};
+    std::vector<cv::Point2f> square_px;
+    cv::perspectiveTransform(square_mm, square_px, h);
+    std::vector<cv::Point> fixed_point;  // 8 fractional bits (fillConvexPoly's shift)
+    for (const auto& p : square_px) fixed_point.emplace_back(int(std::lround(p.x * 256)), int(std::lround(p.y * 256)));
+    cv::fillConvexPoly(painted, fixed_point, cv::Scalar(white), cv::LINE_AA, 8);
+  }
+  return painted;
+}
+
 void Charuco(const Grays& gray, const PlanarTarget& t, std::vector<cv::Point2f>* corners, std::vector<int>* ids) {
   const auto board = MakeCharucoBoard(t);
   std::vector<std::vector<cv::Point2f>> marker_corners;
@@ -109,8 +170,12 @@ void Charuco(const Grays& gray, const PlanarTarget& t, std::vector<cv::Point2f>*
   const double margin_share = (t.square_mm - t.marker_mm) / (2 * t.square_mm);
   const int half = std::clamp(int(square_px * margin_share), 2, 15);
   // Not smoothed: that would bring the markers' edges into the small window (measured: 0.17 px
-  // RMS against the truth unsmoothed, 0.37 px smoothed by 2 px).
+  // RMS against the truth unsmoothed, 0.37 px smoothed by 2 px). This is only the start:
   RefineCorners(gray.float_gray, half, 0, corners);
+  // then, the markers painted out, refined as a chessboard's corners are.
+  const int chessboard_half = std::clamp(int(square_px / 3), 2, 15);
+  RefineCorners(WithoutMarkers(gray.float_gray, t, *board, *corners, *ids), chessboard_half,
+                std::min(2.0, chessboard_half / 3.0), corners);
 }
 
 // The smaller over the larger standard deviation of the points on the board: near 0 when the

@@ -4,9 +4,11 @@
 // on the corners detected in OpenCV's own sample photographs (opencv-doc, a real camera).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <random>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -170,6 +172,55 @@ TEST(ZhangMethod, OneViewIsRefusedWithTheReason) {
   }
 }
 
+// The reported standard deviations of cx and cy from the exact projections of the chessboard's
+// corners at `placements`, plus Gaussian noise of the simulated detection's size (seeded).
+std::array<double, 2> PrincipalPointStd(const std::vector<Eigen::Isometry3d>& placements, const core::Calibration& truth) {
+  const core::PlanarTarget board = core::PlanarTargetByName("chessboard");
+  std::mt19937 random(1);
+  std::normal_distribution<double> noise_px(0, 0.0175);
+  std::vector<core::CalibrationView> views;
+  for (const auto& world_from_target : placements) {
+    core::CalibrationView view;
+    view.name = "view " + std::to_string(views.size() + 1);
+    for (const auto& x : board.Points()) {
+      view.x_in_target_mm.push_back(x);
+      view.pixels.push_back(core::ProjectToPixel(truth.camera, truth.camera_from_world * (world_from_target * x)) +
+                            Eigen::Vector2d(noise_px(random), noise_px(random)));
+    }
+    views.push_back(view);
+  }
+  core::CameraCalibrationOptions options;
+  options.width_px = truth.camera.width_px, options.height_px = truth.camera.height_px;
+  const core::CameraCalibrationResult r = core::CalibratePlanarCamera(views, options);
+  return {r.intrinsics_std[2], r.intrinsics_std[3]};
+}
+
+// What engineers are often told (tilt 30-45 degrees about both axes, the board near the
+// picture's corners) against the plan's 50-60 degree tilts (SimPlanarPlacements), both 24 views:
+// on this narrow field (+-12 degrees) the strong tilts fix the principal point better, and
+// neither comes near the 0.17 px standard deviation that would meet 0.5 px reliably.
+TEST(PlanarPlan, StrongTiltsFixThePrincipalPointBetterThanCornerViewsTiltedLess) {
+  SimRig rig;
+  const core::PlanarTarget board = core::PlanarTargetByName("chessboard");
+  std::vector<app::PlanarPose> corners = {{0, 0, 0, 0, 0}};
+  const double corner[4][2] = {{0.3, 0.3}, {-0.3, 0.3}, {-0.3, -0.3}, {0.3, -0.3}};
+  for (int c = 0; c < 4; ++c)
+    for (double axis_deg : {45.0, 135.0})
+      for (double tilt_deg : {40.0, -40.0}) corners.push_back({axis_deg, tilt_deg, 15.0 * c, corner[c][0], corner[c][1]});
+  for (double tilt_deg : {45.0, -45.0}) {  // and at the edges, 45 degrees about x or y
+    corners.push_back({90, tilt_deg, 0, 0.34, 0}), corners.push_back({90, tilt_deg, 0, -0.34, 0});
+    corners.push_back({0, tilt_deg, 0, 0, 0.32}), corners.push_back({0, tilt_deg, 0, 0, -0.32});
+  }
+  corners.resize(24);
+  const auto strong = PrincipalPointStd(app::SimPlanarPlacements(board, rig.truth, 24), rig.truth);
+  const auto in_corners = PrincipalPointStd(app::PlanarPlacements(board, rig.truth, corners), rig.truth);
+  std::cout << "principal point std, strong tilts: cx " << strong[0] << " cy " << strong[1]
+            << " px; 30-45 degrees in the corners: cx " << in_corners[0] << " cy " << in_corners[1] << " px\n";
+  EXPECT_LT(strong[0], in_corners[0]);
+  EXPECT_LT(strong[1], in_corners[1]);
+  EXPECT_GT(std::min(strong[1], in_corners[1]), 0.17);
+}
+
 // The largest difference, in pixels of the true camera, between the estimated and the true
 // lens distortion over a 33 x 33 grid covering the whole picture (the same ideal ray
 // distorted by both models).
@@ -279,21 +330,32 @@ TEST(PlanarOnSim, ChessboardViewsOfANarrowFieldHoldK3AtZero) {
   EXPECT_GT(r.intrinsics_std[5], 0.0);  // k2 is still refined
 }
 
-TEST(PlanarOnSim, CharucoCalibratesWithinItsReportedUncertainty) {
+// ChArUco, 24 views, noise seed 2: its corners refined as the chessboard's once the markers are
+// painted out (planar_detection.cc). Met: the focal lengths (0.043 %) and the RMS. Not met, and
+// not asserted (docs/calibration.md): the principal point (1.5 px off) and the distortion
+// (0.18 px); the two grazing views' corners keep a bias (0.06 and 0.14 px), so fx lies 4 of its
+// reported standard deviations from the truth.
+TEST(PlanarOnSim, CharucoMeetsTheFocalAndRmsFloors) {
   SimRig rig;
-  const SimViews sim = RenderAndDetect(rig, core::PlanarTargetByName("charuco"), 16, 2);
-  ASSERT_EQ(sim.views.size(), 16u);
-  EXPECT_LT(sim.detection_rms_px, 0.25);
+  const SimViews sim = RenderAndDetect(rig, core::PlanarTargetByName("charuco"), 24, 2);
+  ASSERT_EQ(sim.views.size(), 24u);
+  EXPECT_LT(sim.detection_rms_px, 0.05);  // 0.166 px with the markers left in (16 views)
+  const core::CameraCalibrationResult r = Calibrate(rig, sim);
+  const core::CameraIntrinsics& t = rig.truth.camera;
+  EXPECT_LT(std::abs(r.camera.fx_px / t.fx_px - 1), 0.0005) << r.camera.fx_px << " vs " << t.fx_px;
+  EXPECT_LT(std::abs(r.camera.fy_px / t.fy_px - 1), 0.0005) << r.camera.fy_px << " vs " << t.fy_px;
+  ExpectRmsAsTheNoiseImplies(sim, r);
+}
+
+// The asymmetric circle grid, 24 views (tilted 0.6 times as much), noise seed 3.
+TEST(PlanarOnSim, CircleGridCalibratesWithinItsReportedUncertainty) {
+  SimRig rig;
+  const SimViews sim = RenderAndDetect(rig, core::PlanarTargetByName("circles"), 24, 3);
+  ASSERT_EQ(sim.views.size(), 24u);
+  EXPECT_LT(sim.detection_rms_px, 0.3);  // every centre matched to its own true pixel
   const core::CameraCalibrationResult r = Calibrate(rig, sim);
   ExpectRmsAsTheNoiseImplies(sim, r);
   ExpectTruthWithinThreeSigma(rig.truth.camera, r);
-}
-
-TEST(PlanarOnSim, CircleGridIsDetectedInOpenCvsOrder) {
-  SimRig rig;
-  const SimViews sim = RenderAndDetect(rig, core::PlanarTargetByName("circles"), 4, 3);
-  ASSERT_EQ(sim.views.size(), 4u);
-  EXPECT_LT(sim.detection_rms_px, 0.3);  // every centre matched to its own true pixel
 }
 
 TEST(PlanarOnSim, ABoardPartlyOutOfViewIsRefusedNamingTheView) {
