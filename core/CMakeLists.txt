@@ -68,6 +68,7 @@ colorscan_library(colorscan_core
   laserline/laser_line.cc
   laserline/laser_line_reference.cc
   laserline/line_rows.cc
+  laserline/line_smoothing.cc
   laserline/site_scan.cc
   laserline/steger_ridge.cc
   pipeline/frame_pipeline.cc

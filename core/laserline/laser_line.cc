@@ -7,6 +7,7 @@
 
 #include "core/common/errors.h"
 #include "core/laserline/line_rows.h"
+#include "core/laserline/line_smoothing.h"
 #include "core/laserline/site_scan.h"
 #include "core/laserline/steger_ridge.h"
 
@@ -139,6 +140,7 @@ std::string LaserLineOptions::Validate() const {
   if (!(min_width_sites >= 0 && min_width_sites < gaussian_max_width_sites))
     return "min_width_sites must be 0 or more and below gaussian_max_width_sites";
   if (!(max_row_jump_px > 0)) return "max_row_jump_px must be above 0";
+  if (along_line_half_px < 0 || along_line_half_px > 16) return "along_line_half_px must be from 0 to 16";
   if (!(min_quality >= 0 && min_quality <= 1)) return "min_quality must be from 0 to 1";
   if (method != LineMethod::kGaussianFit && method != LineMethod::kCenterOfGravity && method != LineMethod::kSteger)
     return "method is unknown";
@@ -197,6 +199,7 @@ std::vector<LineSample> ExtractLaserLine(const Image8& picture, PixelFormat form
     if (layout.bayer && v % 2) continue;  // no red sites: from its neighbours below
     found[v] = FindInRow(grid, v, options, half);
   }
+  SmoothAlongLine(found, rows, row_step, options);
   return CollectRows(found, rows, layout, options);
 }
 

@@ -42,7 +42,13 @@
 //      surface (grazing light, an albedo or shadow edge across it), so its centre is the
 //      centre of gravity over +-3 sigma (the window grows to fit; it must stay in the region);
 //   8. quality (0..1) = signal strength (how far the height clears min_peak_dn, full at 4x)
-//      times 0.5 when saturated; samples below min_quality are dropped.
+//      times 0.5 when saturated; samples below min_quality are dropped;
+//   9. along the line: each centre becomes the value at its row of the least-squares parabola
+//      through the site rows found up to along_line_half_px above and below it
+//      (line_smoothing.h); each side stops where a centre jumps by more than max_row_jump_px
+//      from the one before (never across a depth jump), rows not found are skipped, and with
+//      fewer than 4 site rows the row keeps its own centre. Speckle's row-to-row scatter is
+//      averaged; done before rule 1 fills in the odd rows.
 
 #include <string>
 #include <vector>
@@ -105,6 +111,11 @@ struct LaserLineOptions {
   double steger_sigma_sites = 1.0;
   // Bayer odd rows: the two neighbouring centres must agree this well, in pixels (> 0).
   double max_row_jump_px = 2.0;
+  // Rule 9: how far along the line each centre is averaged, in picture rows each side
+  // (0..16; below 2 site rows, 4 px on Bayer, each row keeps its own centre). 4 px: 5 red-site
+  // rows on Bayer; on `sim` a frame's surface RMS falls from 1.21x to about 1.0x the speckle
+  // limit, while sim:ideal's line accuracy stays within its floor (docs/accuracy.md).
+  int along_line_half_px = 4;
   // Samples whose quality is below this are dropped (0..1).
   double min_quality = 0.0;
   // Only this part of the picture is searched.

@@ -7,6 +7,7 @@
 
 #include "core/common/errors.h"
 #include "core/laserline/line_rows.h"
+#include "core/laserline/line_smoothing.h"
 
 namespace colorscan::core {
 namespace {
@@ -102,6 +103,7 @@ std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, PixelFo
   for (int v = rows.begin; v < rows.end; ++v)
     if (!(layout.bayer && v % 2))
       found[v] = ReferenceRow(SitesOfRow(picture, v, layout, sites), sites.begin, layout, options, half);
+  SmoothAlongLine(found, rows, layout.bayer ? 2 : 1, options);
   return CollectRows(found, rows, layout, options);
 }
 

@@ -6,6 +6,8 @@ colorscan_test(test_hardware
     test_sim_effects.cc
     test_speckle.cc
     test_sim_gloss.cc
+    test_line_error_budget.cc
+    line_error_budget.cc
   LIBS colorscan_hardware colorscan_core
   LABELS hardware)
 

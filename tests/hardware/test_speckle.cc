@@ -12,6 +12,7 @@
 #include "hardware/sim/builtin_objects.h"
 #include "hardware/sim/sim_world.h"
 #include "hardware/sim/speckle.h"
+#include "tests/hardware/line_error_budget.h"
 
 namespace colorscan::hw::sim {
 namespace {
@@ -107,6 +108,21 @@ TEST(Speckle, ScannedPointsStayWithinTheSpeckleLimit) {
               limit_mm, with / limit_mm);
   EXPECT_LE(with, 1.2 * limit_mm);
   EXPECT_GT(with, 3 * without);
+}
+
+// Issues 3 and 5 on `sim` itself (speckle, microstep errors and filter shift on): frame 0
+// with the true calibration, every 2nd step of the middle half of the sweep, clearly within
+// 1.2x the speckle limit: at most 1.1x (rule 9's averaging along the line; every row on its
+// own it was 1.21x, docs/accuracy.md).
+TEST(Speckle, AFrameOnSimIsClearlyWithinTheSpeckleLimit) {
+  const SimRigConfig rig = SimRigByName("sim");
+  std::size_t points = 0;
+  const double rms_mm = FrameSurfaceRmsMm(rig, {}, rig.stepper.step_count / 4, rig.stepper.step_count / 2, 2, &points);
+  const double limit_mm = RigSpeckleLimit(rig, rig.TrueCalibration()).depth_mm;
+  std::printf("sim, middle half every 2nd step: %zu points, surface RMS %.4f mm, limit %.4f mm (ratio %.2f)\n", points,
+              rms_mm, limit_mm, rms_mm / limit_mm);
+  EXPECT_GT(points, 10000u);
+  EXPECT_LE(rms_mm, 1.1 * limit_mm);
 }
 
 // The other line methods under speckle, for the record (docs/accuracy.md).
