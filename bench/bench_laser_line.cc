@@ -29,6 +29,15 @@ void RunExtraction(benchmark::State& state, const LaserLineOptions& options, boo
 void BM_LaserLineGaussian(benchmark::State& state) { RunExtraction(state, {}, false); }
 BENCHMARK(BM_LaserLineGaussian)->Unit(benchmark::kMicrosecond);
 
+// The default method with every row on its own (rule 9's averaging along the line off): what
+// that averaging costs, in the same run.
+void BM_LaserLineGaussianPerRow(benchmark::State& state) {
+  LaserLineOptions options;
+  options.along_line_half_px = 0;
+  RunExtraction(state, options, false);
+}
+BENCHMARK(BM_LaserLineGaussianPerRow)->Unit(benchmark::kMicrosecond);
+
 void BM_LaserLineCog(benchmark::State& state) {
   LaserLineOptions options;
   options.method = LineMethod::kCenterOfGravity;

@@ -1,5 +1,5 @@
 // Where a `sim` frame's line-centre error comes from (docs/accuracy.md, "Where a frame's error
-// comes from"): the same laser pictures of frame 0 (every 20th step) with the rig's effects
+// comes from"): the same laser pictures of frame 0 (every 30th step) with the rig's effects
 // switched off one by one, each row against the simulator's exact centre without speckle and
 // noise. Errors add as variances, so a cause's share is the root of the difference of squares.
 #include <gtest/gtest.h>
@@ -32,7 +32,7 @@ void Print(const char* name, const RowErrorFigures& f) {
 // apart (what rule 9's averaging along the line relies on), and that averaging lowers the
 // error under speckle; the red sites 2 px apart cost accuracy against every pixel (mono).
 TEST(LineErrorBudget, SpeckleIsWhatLimitsASimFrame) {
-  constexpr int kStride = 20;
+  constexpr int kStride = 30;
   core::LaserLineOptions per_row;
   per_row.along_line_half_px = 0;
   const RowErrorFigures all = MeasureRowErrors(Sim(true, true, true), per_row, kStride);

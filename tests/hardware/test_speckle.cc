@@ -7,10 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/evaluation/mesh_distance.h"
-#include "core/pipeline/frame_pipeline.h"
-#include "hardware/sim/builtin_objects.h"
-#include "hardware/sim/sim_world.h"
 #include "hardware/sim/speckle.h"
 #include "tests/hardware/line_error_budget.h"
 
@@ -77,25 +73,11 @@ TEST(Speckle, PixelsWithoutLaserLightAreLeftAlone) {
 double ScanRmsMm(bool speckle, double* limit_mm, const core::LaserLineOptions& line = {}) {
   SimRigConfig rig = SimRigByName("sim:ideal");
   rig.speckle = speckle;
-  SimWorld world(rig, MakeFigurine(), 1);
-  world.PlaceObjectForFrame(0);
-  world.SetFilterClosed(true);
-  core::FramePipelineOptions options;
-  options.line = line;
-  core::FramePipeline pipeline(world.true_calibration(), rig.stepper.first_step, rig.stepper.step_count, options);
-  for (int step = rig.stepper.first_step; step < rig.stepper.first_step + rig.stepper.step_count; step += 4) {
-    world.SetLaserStep(step);
-    world.SetLaserOn(true);
-    const core::Image8 picture = world.TakePicture(rig.camera.exposure_us);
-    world.SetLaserOn(false);
-    pipeline.AddLaserPicture(step, picture, world.pixel_format());
-  }
-  const core::PointCloud cloud = pipeline.frame().ToPointCloud();
-  EXPECT_GT(cloud.size(), 10000u);
-  const core::TriangleMesh surface =
-      world.support() ? core::MergeMeshes(world.ObjectInWorld(0), *world.support()) : world.ObjectInWorld(0);
-  *limit_mm = RigSpeckleLimit(rig, world.true_calibration()).depth_mm;
-  return core::MeasureSurfaceAccuracy(cloud, surface).surface_rms_mm;
+  std::size_t points = 0;
+  const double rms_mm = FrameSurfaceRmsMm(rig, line, rig.stepper.first_step, rig.stepper.step_count, 4, &points);
+  EXPECT_GT(points, 10000u);
+  *limit_mm = RigSpeckleLimit(rig, rig.TrueCalibration()).depth_mm;
+  return rms_mm;
 }
 
 // The floor: with speckle on, the scanned points within 1.2x the rig's speckle limit
