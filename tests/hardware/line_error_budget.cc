@@ -25,9 +25,48 @@ struct Pairs {
   }
 };
 
+// The errors of one picture's centres against the exact ones, added to the sums.
+struct ErrorSums {
+  double square_sum = 0;
+  std::size_t rows = 0;
+  Pairs lag2, lag4;
+  std::vector<double> absolute;
+
+  void Add(const std::vector<core::LineSample>& samples, const std::vector<double>& exact) {
+    std::vector<double> error(exact.size(), std::nan(""));
+    for (const core::LineSample& s : samples) {
+      if (std::isnan(exact[s.row])) continue;
+      error[s.row] = s.u_px - exact[s.row];
+      square_sum += error[s.row] * error[s.row];
+      absolute.push_back(std::abs(error[s.row]));
+      ++rows;
+    }
+    for (std::size_t v = 0; v + 4 < error.size(); v += 2) {
+      if (std::isnan(error[v])) continue;
+      if (!std::isnan(error[v + 2])) lag2.Add(error[v], error[v + 2]);
+      if (!std::isnan(error[v + 4])) lag4.Add(error[v], error[v + 4]);
+    }
+  }
+
+  RowErrorFigures Figures() {
+    RowErrorFigures f;
+    f.rows = rows;
+    f.rms_px = std::sqrt(square_sum / std::max<std::size_t>(1, rows));
+    f.correlation_2px = lag2.Correlation();
+    f.correlation_4px = lag4.Correlation();
+    std::sort(absolute.begin(), absolute.end());
+    if (!absolute.empty()) {
+      const auto at = [&](double q) { return absolute[std::size_t(q * (absolute.size() - 1))]; };
+      f.p50_px = at(0.5), f.p90_px = at(0.9), f.p99_px = at(0.99);
+    }
+    return f;
+  }
+};
+
 }  // namespace
 
-RowErrorFigures MeasureRowErrors(const SimRigConfig& rig, const core::LaserLineOptions& options, int stride) {
+std::vector<RowErrorFigures> MeasureRowErrors(const SimRigConfig& rig, const std::vector<core::LaserLineOptions>& options,
+                                              int stride) {
   SimRigConfig clean = rig;  // the truth: the same step without speckle and noise
   clean.speckle = false;
   clean.camera.noise = false;
@@ -35,39 +74,18 @@ RowErrorFigures MeasureRowErrors(const SimRigConfig& rig, const core::LaserLineO
   world.PlaceObjectForFrame(0);
   truth.PlaceObjectForFrame(0);
   world.SetFilterClosed(true);
-  double square_sum = 0;
-  RowErrorFigures figures;
-  Pairs lag2, lag4;
-  std::vector<double> absolute;
-  const int height = rig.camera.height_px;
+  std::vector<ErrorSums> sums(options.size());
   for (int step = rig.stepper.first_step; step < rig.stepper.first_step + rig.stepper.step_count; step += stride) {
     world.SetLaserStep(step);
     world.SetLaserOn(true);
     const core::Image8 picture = world.TakePicture(rig.camera.exposure_us);
     world.SetLaserOn(false);
     const std::vector<double> exact = ExactLineCentres(truth.renderer(), clean, step);
-    std::vector<double> error(height, std::nan(""));
-    for (const core::LineSample& s : core::ExtractLaserLine(picture, world.pixel_format(), options)) {
-      if (std::isnan(exact[s.row])) continue;
-      error[s.row] = s.u_px - exact[s.row];
-      square_sum += error[s.row] * error[s.row];
-      absolute.push_back(std::abs(error[s.row]));
-      ++figures.rows;
-    }
-    for (int v = 0; v + 4 < height; v += 2) {
-      if (std::isnan(error[v])) continue;
-      if (!std::isnan(error[v + 2])) lag2.Add(error[v], error[v + 2]);
-      if (!std::isnan(error[v + 4])) lag4.Add(error[v], error[v + 4]);
-    }
+    for (std::size_t i = 0; i < options.size(); ++i)
+      sums[i].Add(core::ExtractLaserLine(picture, world.pixel_format(), options[i]), exact);
   }
-  figures.rms_px = std::sqrt(square_sum / std::max<std::size_t>(1, figures.rows));
-  figures.correlation_2px = lag2.Correlation();
-  figures.correlation_4px = lag4.Correlation();
-  std::sort(absolute.begin(), absolute.end());
-  if (!absolute.empty()) {
-    const auto at = [&](double q) { return absolute[std::size_t(q * (absolute.size() - 1))]; };
-    figures.p50_px = at(0.5), figures.p90_px = at(0.9), figures.p99_px = at(0.99);
-  }
+  std::vector<RowErrorFigures> figures;
+  for (ErrorSums& s : sums) figures.push_back(s.Figures());
   return figures;
 }
 

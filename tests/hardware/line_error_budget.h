@@ -22,8 +22,10 @@ struct RowErrorFigures {
   double p50_px = 0, p90_px = 0, p99_px = 0;
 };
 
-// Steps first_step + k * stride of frame 0 of the built-in figurine; seed 1.
-RowErrorFigures MeasureRowErrors(const SimRigConfig& rig, const core::LaserLineOptions& options, int stride);
+// Steps first_step + k * stride of frame 0 of the built-in figurine; seed 1. One figure per
+// entry of `options`, each extracted from the same pictures.
+std::vector<RowErrorFigures> MeasureRowErrors(const SimRigConfig& rig, const std::vector<core::LaserLineOptions>& options,
+                                              int stride);
 
 // Frame 0's surface RMS (mm) with the true calibration, steps [first, first + count) every
 // `stride`-th, against the true surface (object and support).

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "tests/hardware/line_error_budget.h"
 
@@ -35,11 +36,12 @@ TEST(LineErrorBudget, SpeckleIsWhatLimitsASimFrame) {
   constexpr int kStride = 30;
   core::LaserLineOptions per_row;
   per_row.along_line_half_px = 0;
-  const RowErrorFigures all = MeasureRowErrors(Sim(true, true, true), per_row, kStride);
-  const RowErrorFigures no_speckle = MeasureRowErrors(Sim(false, true, true), per_row, kStride);
-  const RowErrorFigures clean = MeasureRowErrors(Sim(false, false, true), per_row, kStride);
-  const RowErrorFigures mono = MeasureRowErrors(Sim(false, false, false), per_row, kStride);
-  const RowErrorFigures averaged = MeasureRowErrors(Sim(true, true, true), {}, kStride);
+  const std::vector<RowErrorFigures> sim = MeasureRowErrors(Sim(true, true, true), {per_row, {}}, kStride);
+  const RowErrorFigures& all = sim[0];
+  const RowErrorFigures& averaged = sim[1];  // rule 9 on: the default
+  const RowErrorFigures no_speckle = MeasureRowErrors(Sim(false, true, true), {per_row}, kStride)[0];
+  const RowErrorFigures clean = MeasureRowErrors(Sim(false, false, true), {per_row}, kStride)[0];
+  const RowErrorFigures mono = MeasureRowErrors(Sim(false, false, false), {per_row}, kStride)[0];
   Print("sim, every row on its own", all);
   Print("speckle off", no_speckle);
   Print("speckle and noise off", clean);
