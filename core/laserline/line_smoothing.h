@@ -2,7 +2,7 @@
 // Rule 9 of laser_line.h (internal to core/laserline): the centres smoothed along the line.
 // Speckle moves each row's centre by a few tenths of a pixel (on `sim` 0.32 px RMS, against
 // 0.038 px from everything else), and on the default rig at f/4 the errors of red-site rows
-// 2 px apart are nearly independent (correlation about 0.05; docs/accuracy.md, "Where a
+// 2 px apart are nearly independent (correlation 0.05 to 0.08; docs/accuracy.md, "Where a
 // frame's error comes from"): the speckle limit of one measurement (Dorsch et al., speckle.h)
 // is beaten by averaging several rows, at the cost of lateral resolution along the line
 // (4 px, about 0.5 mm on the object at the default rig's scale). The fit is a parabola in the
