@@ -7,6 +7,8 @@ colorscan_test(test_hardware
     test_speckle.cc
     test_sim_gloss.cc
     test_check_limits.cc
+    test_line_error_budget.cc
+    line_error_budget.cc
   LIBS colorscan_hardware colorscan_core
   LABELS hardware)
 

@@ -7,11 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/evaluation/mesh_distance.h"
-#include "core/pipeline/frame_pipeline.h"
-#include "hardware/sim/builtin_objects.h"
-#include "hardware/sim/sim_world.h"
 #include "hardware/sim/speckle.h"
+#include "tests/hardware/line_error_budget.h"
 
 namespace colorscan::hw::sim {
 namespace {
@@ -76,25 +73,11 @@ TEST(Speckle, PixelsWithoutLaserLightAreLeftAlone) {
 double ScanRmsMm(bool speckle, double* limit_mm, const core::LaserLineOptions& line = {}) {
   SimRigConfig rig = SimRigByName("sim:ideal");
   rig.speckle = speckle;
-  SimWorld world(rig, MakeFigurine(), 1);
-  world.PlaceObjectForFrame(0);
-  world.SetFilterClosed(true);
-  core::FramePipelineOptions options;
-  options.line = line;
-  core::FramePipeline pipeline(world.true_calibration(), rig.stepper.first_step, rig.stepper.step_count, options);
-  for (int step = rig.stepper.first_step; step < rig.stepper.first_step + rig.stepper.step_count; step += 4) {
-    world.SetLaserStep(step);
-    world.SetLaserOn(true);
-    const core::Image8 picture = world.TakePicture(rig.camera.exposure_us);
-    world.SetLaserOn(false);
-    pipeline.AddLaserPicture(step, picture, world.pixel_format());
-  }
-  const core::PointCloud cloud = pipeline.frame().ToPointCloud();
-  EXPECT_GT(cloud.size(), 10000u);
-  const core::TriangleMesh surface =
-      world.support() ? core::MergeMeshes(world.ObjectInWorld(0), *world.support()) : world.ObjectInWorld(0);
-  *limit_mm = RigSpeckleLimit(rig, world.true_calibration()).depth_mm;
-  return core::MeasureSurfaceAccuracy(cloud, surface).surface_rms_mm;
+  std::size_t points = 0;
+  const double rms_mm = FrameSurfaceRmsMm(rig, line, rig.stepper.first_step, rig.stepper.step_count, 4, &points);
+  EXPECT_GT(points, 10000u);
+  *limit_mm = RigSpeckleLimit(rig, rig.TrueCalibration()).depth_mm;
+  return rms_mm;
 }
 
 // The issue's floor: with speckle on, the scanned points within 1.2x the rig's speckle limit
@@ -107,6 +90,21 @@ TEST(Speckle, ScannedPointsStayWithinTheSpeckleLimit) {
               limit_mm, with / limit_mm);
   EXPECT_LE(with, 1.2 * limit_mm);
   EXPECT_GT(with, 3 * without);
+}
+
+// Issues 3 and 5 on `sim` itself (speckle, microstep errors and filter shift on): frame 0
+// with the true calibration, every 2nd step of the middle half of the sweep, clearly within
+// 1.2x the speckle limit: at most 1.1x (rule 9's averaging along the line; every row on its
+// own it was 1.21x, docs/accuracy.md).
+TEST(Speckle, AFrameOnSimIsClearlyWithinTheSpeckleLimit) {
+  const SimRigConfig rig = SimRigByName("sim");
+  std::size_t points = 0;
+  const double rms_mm = FrameSurfaceRmsMm(rig, {}, rig.stepper.step_count / 4, rig.stepper.step_count / 2, 2, &points);
+  const double limit_mm = RigSpeckleLimit(rig, rig.TrueCalibration()).depth_mm;
+  std::printf("sim, middle half every 2nd step: %zu points, surface RMS %.4f mm, limit %.4f mm (ratio %.2f)\n", points,
+              rms_mm, limit_mm, rms_mm / limit_mm);
+  EXPECT_GT(points, 10000u);
+  EXPECT_LE(rms_mm, 1.1 * limit_mm);
 }
 
 // The other line methods under speckle, for the record (docs/accuracy.md).
