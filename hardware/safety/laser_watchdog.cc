@@ -30,15 +30,23 @@ std::string LaserWatchdog::Reason() const {
 }
 
 void LaserWatchdog::Trip(const std::string& reason) {
+  // Tripped before the laser goes off: a controlling thread that comes back between the two
+  // must already see that it lost control, or it would take its next laser picture as if
+  // nothing had happened.
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    reason_ = reason;
+    tripped_.store(true);
+  }
+  TurnLaserOff();
+}
+
+void LaserWatchdog::TurnLaserOff() {
   try {
     laser_.SetOn(false);
   } catch (...) {
-    // Keep trying on the next round: the laser must go off.
-    return;
+    // Tried again on the next round: the laser must go off.
   }
-  std::lock_guard<std::mutex> lock(mutex_);
-  reason_ = reason;
-  tripped_.store(true);
 }
 
 void LaserWatchdog::Run() {
@@ -51,7 +59,9 @@ void LaserWatchdog::Run() {
     lock.unlock();
     if (laser_.IsOn()) {
       const auto since_kick = std::chrono::nanoseconds(NowNs() - last_kick_ns_.load());
-      if (options_.interlock_closed && !options_.interlock_closed())
+      if (tripped_.load())
+        TurnLaserOff();  // latched: a thread that lost control must not turn the laser on again
+      else if (options_.interlock_closed && !options_.interlock_closed())
         Trip("the interlock opened while the laser was on");
       else if (since_kick > options_.timeout)
         Trip("the controlling thread stalled for more than " + std::to_string(options_.timeout.count()) +

@@ -2,7 +2,9 @@
 // The last line of laser safety (docs ARCHITECTURE.md, "Laser safety"): a thread that turns
 // the laser off when the controlling thread stops kicking it (a stall, a hang in a driver) or
 // when an interlock opens while the laser is on. The controlling thread kicks it at every step
-// of its work and asks Tripped() after each laser picture.
+// of its work and asks Tripped() after each laser picture. Once tripped it stays tripped: it
+// turns the laser off again whenever it finds it on, until it is destroyed (a frame that lost
+// control is failed, never continued).
 
 #include <atomic>
 #include <chrono>
@@ -36,6 +38,7 @@ class LaserWatchdog {
  private:
   void Run();
   void Trip(const std::string& reason);
+  void TurnLaserOff();
 
   Laser& laser_;
   LaserWatchdogOptions options_;

@@ -31,3 +31,6 @@ set_tests_properties(test_aravis_camera PROPERTIES RESOURCE_LOCK gige_vision_por
 
 # Faults injected into the simulated rig and at the GPIO line seam (docs/reliability.md).
 colorscan_test(test_device_faults SOURCES test_sim_faults.cc test_gpio_faults.cc LIBS colorscan_app LABELS hardware)
+
+# The laser watchdog on its own: trips, is seen tripped before the laser goes off, stays tripped.
+colorscan_test(test_laser_watchdog SOURCES test_laser_watchdog.cc LIBS colorscan_hardware colorscan_core LABELS hardware)

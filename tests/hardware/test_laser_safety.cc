@@ -13,23 +13,22 @@
 #include "core/common/errors.h"
 #include "hardware/rig.h"
 #include "hardware/safety/alignment_mode.h"
-#include "hardware/safety/laser_watchdog.h"
 #include "hardware/sim/sim_world.h"
+#include "wait_until_off.h"
 
 namespace colorscan::hw {
 namespace {
 
 using namespace std::chrono_literals;
 
-// Waits until the laser is off, for at most `bound`: a watchdog that works turns it off in about
-// one timeout, and the generous bound keeps a loaded build machine from failing the test.
-bool WaitUntilOff(const Laser& laser, std::chrono::milliseconds bound = 10s) {
-  const auto start = std::chrono::steady_clock::now();
-  while (laser.IsOn() && std::chrono::steady_clock::now() - start < bound) {
-    std::this_thread::sleep_for(5ms);
-  }
-  return !laser.IsOn();
-}
+using testing_support::WaitUntilOff;
+
+// The stalls below happen in the first laser picture (grab 1; grab 0 is the color picture, laser
+// off): the scan kicks the watchdog, turns the laser on and grabs, so the stall is the only time
+// the laser is on without a kick. In a later picture, an earlier one's rendering with the laser
+// on (over 1 s under ThreadSanitizer on a loaded machine) could trip the watchdog first; the
+// frame then fails before the stall, which never happens.
+constexpr int kFirstLaserPicture = 1;
 
 // What the camera saw at each grab: the laser and the filter at that moment.
 struct GrabRecord {
@@ -307,17 +306,19 @@ TEST_F(LaserSafety, PauseHoldsBetweenStepsWithTheLaserOffThenResumes) {
 }
 
 TEST_F(LaserSafety, TheWatchdogTurnsTheLaserOffWhenTheControllingThreadStalls) {
-  // Long enough that a normal step on a loaded machine never trips it; the stall is endless.
   rig_.watchdog_timeout = 1000ms;
+  bool stalled = false;
   bool laser_on_at_end_of_stall = true;
   camera_->fault = [&](int grab) {
-    if (grab != 4) return;
+    if (grab != kFirstLaserPicture) return;
+    stalled = true;
     // A hang inside the camera driver with the laser on: the watchdog, not this thread,
     // must turn it off.
     laser_on_at_end_of_stall = !WaitUntilOff(*rig_.laser);
   };
   const std::string failure = ScanFailure();
-  EXPECT_NE(failure.find("watchdog"), std::string::npos) << failure;
+  EXPECT_NE(failure.find("stalled for more than 1000 ms"), std::string::npos) << failure;
+  ASSERT_TRUE(stalled);
   EXPECT_FALSE(laser_on_at_end_of_stall);  // off while the thread was still stuck
   EXPECT_FALSE(rig_.laser->IsOn());
 }
@@ -333,7 +334,7 @@ TEST_F(LaserSafety, TheWatchdogTripsNoSoonerThanTheTimeoutTheSimulatedRigWasOpen
   std::chrono::steady_clock::duration off_after{};
   bool laser_off_in_stall = false;
   camera_->fault = [&](int grab) {
-    if (grab != 4) return;
+    if (grab != kFirstLaserPicture) return;
     // The scan kicked the watchdog just before this grab, with the laser already on.
     ASSERT_TRUE(rig_.laser->IsOn());
     const auto start = std::chrono::steady_clock::now();
@@ -348,18 +349,22 @@ TEST_F(LaserSafety, TheWatchdogTripsNoSoonerThanTheTimeoutTheSimulatedRigWasOpen
 }
 
 TEST_F(LaserSafety, AnInterlockThatOpensDuringAPictureTurnsTheLaserOff) {
-  rig_.watchdog_timeout = 1000ms;  // the interlock, not the stall, must be what trips
+  // The interlock, not the stall, must be what trips: it is checked every timeout / 4 (1 s), and
+  // first, so only a thread descheduled for 3 s right after its kick could see the stall first.
+  rig_.watchdog_timeout = 4000ms;
   std::atomic<bool> closed{true};
   rig_.interlock_closed = [&] { return closed.load(); };
+  bool opened = false;
   bool laser_on_after_opening = true;
   camera_->fault = [&](int grab) {
-    if (grab != 3) return;
+    if (grab != kFirstLaserPicture) return;
+    opened = true;
     closed = false;  // the lid is lifted during a laser picture
     laser_on_after_opening = !WaitUntilOff(*rig_.laser);
   };
-  core::SilentProgress progress;
-  bool cancelled = false;
-  EXPECT_THROW(Scan(progress, &cancelled), core::RuntimeError);
+  const std::string failure = ScanFailure();
+  EXPECT_NE(failure.find("the interlock opened while the laser was on"), std::string::npos) << failure;
+  ASSERT_TRUE(opened);
   EXPECT_FALSE(laser_on_after_opening);
   EXPECT_FALSE(rig_.laser->IsOn());
 }
@@ -380,26 +385,6 @@ class PlainLaser final : public Laser {
  private:
   std::atomic<bool> on_{false};
 };
-
-TEST(LaserWatchdog, StaysQuietWhileKickedAndTripsWhenNot) {
-  PlainLaser laser;
-  constexpr auto kTimeout = 1000ms;
-  LaserWatchdog watchdog(laser, {kTimeout, {}});
-  laser.SetOn(true);
-  for (int i = 0; i < 30; ++i) {  // 300 ms of kicks, far more often than the timeout
-    watchdog.Kick();
-    std::this_thread::sleep_for(10ms);
-  }
-  EXPECT_TRUE(laser.IsOn());
-  EXPECT_FALSE(watchdog.Tripped());
-  const auto start = std::chrono::steady_clock::now();
-  EXPECT_TRUE(WaitUntilOff(laser));
-  const auto off_after = std::chrono::steady_clock::now() - start;
-  EXPECT_TRUE(watchdog.Tripped());
-  // Not before the timeout has passed since the last kick (10 ms before `start`); how soon
-  // after depends on the machine's load, so only the wait's bound limits it.
-  EXPECT_GE(off_after, kTimeout - 20ms);
-}
 
 TEST(AlignmentMode, RefusesWithoutConfirmationAndLeavesTheLaserOff) {
   PlainLaser laser;
