@@ -11,7 +11,7 @@ namespace colorscan::testing_support {
 
 // Waits until the laser is off, for at most `bound`: a watchdog that works turns it off in about
 // one timeout, and the generous bound keeps a loaded build machine from failing the test.
-inline bool WaitUntilOff(const Laser& laser, std::chrono::milliseconds bound = std::chrono::seconds(10)) {
+inline bool WaitUntilOff(const hw::Laser& laser, std::chrono::milliseconds bound = std::chrono::seconds(10)) {
   const auto start = std::chrono::steady_clock::now();
   while (laser.IsOn() && std::chrono::steady_clock::now() - start < bound) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
