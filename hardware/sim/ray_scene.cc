@@ -99,7 +99,11 @@ struct RayScene::Impl {
 };
 
 RayScene::RayScene() : impl_(std::make_unique<Impl>()) {
-  impl_->device = rtcNewDevice("threads=2");
+  // One thread: Embree's scene builds run on the calling thread, so Embree starts no TBB worker
+  // pool. Those workers outlive the device and were still running when the process exited, where
+  // ThreadSanitizer saw a static destructor free what one had written (docs/reliability.md,
+  // "Sanitizers"); the renderer's own parallelism is OpenMP over pixels, which does not use it.
+  impl_->device = rtcNewDevice("threads=1");
   if (!impl_->device) throw core::RuntimeError("simulator: cannot start the Embree ray tracer");
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
