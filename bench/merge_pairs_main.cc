@@ -2,7 +2,9 @@
 // project when started from the true relative pose (docs/merging.md, "Why the smooth bodies'
 // rotations were weak"). For every pair that truly overlaps it prints the ICP result's error
 // against the truth and the weakest direction of the pair's point-to-plane information.
-// Evaluation only. Usage: colorscan-merge-pairs PROJECT GROUND_TRUTH_DIR [--plane]
+// Evaluation only. Usage: colorscan-merge-pairs PROJECT GROUND_TRUTH_DIR [--plane] [--chroma MU]
+// (--plane: the tangent-plane distance on the finest level, else the quadric's; --chroma: the
+// chromaticity term's weight, IcpOptions::chromaticity_weight, else the merge's default).
 #include <cstdio>
 #include <string>
 #include <exception>
@@ -39,8 +41,8 @@ Levels Prepare(const core::PointCloud& object, const core::IcpOptions& icp) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3 && argc != 4) {
-    std::fprintf(stderr, "usage: colorscan-merge-pairs PROJECT GROUND_TRUTH_DIR [--plane]\n");
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: colorscan-merge-pairs PROJECT GROUND_TRUTH_DIR [--plane] [--chroma MU]\n");
     return 2;
   }
   try {
@@ -50,8 +52,13 @@ int main(int argc, char** argv) {
     std::vector<core::PointCloud> frames;
     for (const auto& r : manifest.frames) frames.push_back(core::ReadPly(project + "/" + r.file));
     core::FrameRegistrationOptions options;
-    // --plane: the point-to-plane distance on the finest level too (the default of the merge).
-    options.icp.point_to_quadric = argc < 4 || std::string(argv[3]) != "--plane";
+    options.icp.point_to_quadric = true;
+    for (int a = 3; a < argc; ++a) {
+      const std::string arg = argv[a];
+      if (arg == "--plane") options.icp.point_to_quadric = false;  // the merge's default distance
+      else if (arg == "--chroma" && a + 1 < argc) options.icp.chromaticity_weight = std::stod(argv[++a]);
+      else return std::fprintf(stderr, "colorscan-merge-pairs: unknown argument '%s'\n", arg.c_str()), 2;
+    }
     const std::vector<core::PointCloud> objects = core::ObjectPoints(frames, options);
     std::vector<Levels> levels;
     for (const auto& o : objects) levels.push_back(Prepare(o, options.icp));

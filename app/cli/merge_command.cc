@@ -70,6 +70,9 @@ void AddMergeCommand(CLI::App& app, Runner& run) {
   merge->add_option("--color-weight", args->options.registration.icp.color_weight,
                     "weight of the photometric term in ICP, 0..1 (0: geometry only)")
       ->check(CLI::Range(0.0, 0.99))->capture_default_str();
+  merge->add_option("--chromaticity-weight", args->options.registration.icp.chromaticity_weight,
+                    "weight of the shading-free chromaticity term on ICP's finest level, mm^2 per unit squared (0: off)")
+      ->check(CLI::Range(0.0, 1e6))->capture_default_str();
   merge->add_option("--min-overlap", args->options.registration.min_overlap,
                     "share of a frame that must overlap another for the pair to count, 0..1")
       ->check(CLI::Range(0.01, 1.0))->capture_default_str();

@@ -36,4 +36,11 @@ PointCloud Subset(const PointCloud& cloud, const std::vector<bool>& keep);
 // Luminance of an 8-bit sRGB color on 0..1 (Rec. 709 weights on the 8-bit values).
 inline float Luminance(const Rgb8& c) { return (0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2]) / 255.0f; }
 
+// Chromaticity (r, g) / (r + g + b) of an 8-bit color: a brightness or shading change scales
+// the three channels alike and leaves it. Undefined for black (returns (1/3, 1/3)).
+inline Eigen::Vector2f Chromaticity(const Rgb8& c) {
+  const float sum = float(c[0]) + float(c[1]) + float(c[2]);
+  return sum > 0 ? Eigen::Vector2f(float(c[0]) / sum, float(c[1]) / sum) : Eigen::Vector2f(1.0f / 3, 1.0f / 3);
+}
+
 }  // namespace colorscan::core

@@ -32,6 +32,8 @@ struct IcpLevel {
   // Scale of the Cauchy weight (mm): pairs much farther from the plane than this count little.
   // 0: a third of max_distance_mm.
   double robust_scale_mm = 0;
+  // The chromaticity term (IcpOptions::chromaticity_weight) applies at this level.
+  bool chromaticity = false;
 };
 
 struct IcpOptions {
@@ -41,8 +43,19 @@ struct IcpOptions {
   // docs/merging.md).
   std::vector<IcpLevel> levels = {{2.0f, 6.0f, 20, true, 1e-4, 1e-3},
                                    {1.0f, 2.0f, 20, true, 2e-5, 2e-4},
-                                   {0.5f, 0.8f, 30, false, 5e-6, 5e-5}};
+                                   {0.5f, 0.8f, 30, false, 5e-6, 5e-5, 0, true}};
   double color_weight = 0.05;        // lambda above, 0..1 (0: geometry only)
+  // A shading-free color term on the levels that ask for it (the finest): mu sum w_i |X_q(T p_i)
+  // - X_p|^2 added to the objective above, X = (r, g) / (r + g + b) the chromaticity, continued
+  // along each target point's tangent plane by its gradient as the luminance is (Park et al.
+  // 2017, Eq. 10, with chromaticity for intensity). Shading scales r, g and b alike, so X does not
+  // change as the object turns under the light (the luminance does: docs/merging.md), and the
+  // paint's borders pin the sliding a smooth body's geometry leaves free. Units: mm^2 per unit
+  // of chromaticity squared. 0: off.
+  double chromaticity_weight = 0;
+  // Cauchy scale of the chromaticity residual: pairs whose colors differ much more than this
+  // (a highlight, a dark point's noise) count little.
+  double chromaticity_robust_scale = 0.03;
   float max_normal_angle_deg = 60;   // pairs whose normals differ more are dropped
   // Per level, an even subsample of the source beyond this: 6000 points spread over a frame
   // pin the pose far below the floors (0.05 degrees, 0.05 mm), and the nearest-neighbour
@@ -80,6 +93,12 @@ struct IcpTarget {
   PointTree tree;
   std::vector<float> luma;               // 0..1; empty without colors
   std::vector<Eigen::Vector3f> gradient; // per mm; empty without colors
+  // Chromaticity (r, g) / (r + g + b) and its tangent-plane gradient (one row per channel, per
+  // mm), fitted as the luminance's; chroma_valid is 0 where the point is too dark for its
+  // chromaticity to mean anything (empty without colors).
+  std::vector<Eigen::Vector2f> chroma;
+  std::vector<Eigen::Matrix<float, 2, 3>> chroma_gradient;
+  std::vector<char> chroma_valid;
   // Points on the edge of the scanned surface (their neighbours lie to one side): pairs that
   // involve one are dropped, since beyond a frame's edge the nearest point is not the partner.
   std::vector<char> boundary;
