@@ -2,9 +2,11 @@
 // project when started from the true relative pose (docs/merging.md, "Why the smooth bodies'
 // rotations were weak"). For every pair that truly overlaps it prints the ICP result's error
 // against the truth and the weakest direction of the pair's point-to-plane information.
-// Evaluation only. Usage: colorscan-merge-pairs PROJECT GROUND_TRUTH_DIR [--plane] [--chroma MU]
+// Evaluation only. Usage: colorscan-merge-pairs PROJECT GROUND_TRUTH_DIR [--plane] [--chroma MU] [--to-truth]
 // (--plane: the tangent-plane distance on the finest level, else the quadric's; --chroma: the
 // chromaticity term's weight, IcpOptions::chromaticity_weight, else the merge's default).
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <exception>
@@ -38,11 +40,56 @@ Levels Prepare(const core::PointCloud& object, const core::IcpOptions& icp) {
   return l;
 }
 
+// The frame's signed distance from the true surface at the true pose (along the surface's
+// outward normal, to its local quadric), averaged per 10-degree bin of the angle between that
+// normal and the direction to the camera: a bias that grows with the slant is a depth error of
+// the frame's own data, which no registration can remove.
+void PrintSlantBias(const core::IcpTarget& frame, const core::IcpTarget& surface, const Eigen::Vector3d& camera_mm) {
+  std::vector<double> sum(9, 0.0);
+  std::vector<int> count(9, 0);
+  for (const auto& p : frame.cloud.positions_mm) {
+    float d2 = 0;
+    const std::int32_t q = surface.tree.Nearest(p, &d2);
+    if (q < 0 || d2 > 0.8f * 0.8f) continue;
+    const Eigen::Vector3d qq = surface.cloud.positions_mm[q].cast<double>(), n = surface.cloud.normals[q].cast<double>();
+    Eigen::Vector3d gradient;
+    const double r = core::QuadricResidual(surface.quadrics[q], qq, n, p.cast<double>(), &gradient);
+    const double cos_view = std::clamp(n.dot((camera_mm - qq).normalized()), -1.0, 1.0);
+    const int bin = std::min(8, int(std::acos(std::abs(cos_view)) * 180 / M_PI / 10));
+    sum[bin] += r, ++count[bin];
+  }
+  std::printf("  signed distance (um) by slant 0-10-...-90 deg:");
+  for (int b = 0; b < 9; ++b) std::printf(" %+.1f(%d)", count[b] ? 1000 * sum[b] / count[b] : 0.0, count[b]);
+  std::printf("\n");
+}
+
+// --to-truth: each frame's finest-level ICP against the true surface (its vertices, posed as in
+// that frame), started from the true pose. Where the frame's own points pull it off the truth,
+// its data differ systematically from the true surface (docs/merging.md, "What the frames
+// themselves say"); no pair of frames can then agree on the truth either.
+void FramesAgainstTruth(const std::vector<core::PointCloud>& objects, const app::GroundTruth& truth,
+                        core::IcpOptions icp) {
+  icp.levels = {icp.levels.back()};
+  core::PointCloud surface;
+  surface.positions_mm = truth.object.vertices_mm;
+  surface.colors = truth.object.colors;
+  for (std::size_t f = 0; f < objects.size(); ++f) {
+    const core::PointCloud posed = core::Transformed(surface, truth.world_from_object.at(f));
+    const Levels target = Prepare(posed, icp), source = Prepare(objects[f], icp);
+    const core::IcpResult r = core::RefineIcpPrepared(source.ptrs, target.ptrs, Eigen::Isometry3d::Identity(), icp);
+    const Eigen::Vector3d centre = truth.world_from_object.at(f).translation();
+    std::printf("frame %2zu against the truth: fit %.2f rms %.4f mm, moved %.4f deg %.4f mm (at the centre)\n", f,
+                r.fitness, r.rms_mm, core::RotationAngleDeg(r.target_from_source),
+                core::TranslationAtMm(r.target_from_source, centre));
+    PrintSlantBias(*source.ptrs.back(), *target.ptrs.back(), truth.calibration.camera_from_world.inverse().translation());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: colorscan-merge-pairs PROJECT GROUND_TRUTH_DIR [--plane] [--chroma MU]\n");
+    std::fprintf(stderr, "usage: colorscan-merge-pairs PROJECT GROUND_TRUTH_DIR [--plane] [--chroma MU] [--to-truth]\n");
     return 2;
   }
   try {
@@ -53,13 +100,16 @@ int main(int argc, char** argv) {
     for (const auto& r : manifest.frames) frames.push_back(core::ReadPly(project + "/" + r.file));
     core::FrameRegistrationOptions options;
     options.icp.point_to_quadric = true;
+    bool to_truth = false;
     for (int a = 3; a < argc; ++a) {
       const std::string arg = argv[a];
       if (arg == "--plane") options.icp.point_to_quadric = false;  // the merge's default distance
+      else if (arg == "--to-truth") to_truth = true;
       else if (arg == "--chroma" && a + 1 < argc) options.icp.chromaticity_weight = std::stod(argv[++a]);
       else return std::fprintf(stderr, "colorscan-merge-pairs: unknown argument '%s'\n", arg.c_str()), 2;
     }
     const std::vector<core::PointCloud> objects = core::ObjectPoints(frames, options);
+    if (to_truth) return FramesAgainstTruth(objects, truth, options.icp), 0;
     std::vector<Levels> levels;
     for (const auto& o : objects) levels.push_back(Prepare(o, options.icp));
     const Eigen::Vector3d centre = truth.world_from_object.at(0).translation();

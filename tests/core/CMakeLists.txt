@@ -29,6 +29,8 @@ colorscan_test(test_registration
   SOURCES test_registration.cc test_fusion.cc test_sparse_tsdf.cc test_mesh_topology.cc test_self_depth_noise.cc
   LIBS colorscan_hardware colorscan_core
   LABELS core)
+# ICP's chromaticity term on a painted plane whose sliding geometry cannot see (known motion).
+colorscan_test(test_registration_chromaticity SOURCES test_registration_chromaticity.cc LIBS colorscan_core LABELS core)
 # The session log alone (it links only colorscan_log), so it also builds quickly under ThreadSanitizer.
 colorscan_test(test_session_log SOURCES test_session_log.cc LIBS colorscan_log LABELS core)
 target_link_libraries(test_session_log PRIVATE Threads::Threads)
