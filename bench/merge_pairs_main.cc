@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 #include <exception>
+#include <map>
 #include <memory>
 
 #include <Eigen/Eigenvalues>
@@ -63,6 +64,35 @@ void PrintSlantBias(const core::IcpTarget& frame, const core::IcpTarget& surface
   std::printf("\n");
 }
 
+// The same signed distances per laser step of the frame's own points: when the spread of the
+// steps' means is about the points' own RMS, the error comes line by line (a laser plane off),
+// not point by point.
+void PrintStepSpread(const core::PointCloud& frame, const core::IcpTarget& surface) {
+  if (frame.step.size() != frame.size()) return;
+  std::map<int, std::pair<double, int>> by_step;
+  double sum = 0, sum_sq = 0;
+  int count = 0;
+  for (std::size_t i = 0; i < frame.size(); ++i) {
+    float d2 = 0;
+    const std::int32_t q = surface.tree.Nearest(frame.positions_mm[i], &d2);
+    if (q < 0 || d2 > 0.8f * 0.8f) continue;
+    Eigen::Vector3d gradient;
+    const double r = core::QuadricResidual(surface.quadrics[q], surface.cloud.positions_mm[q].cast<double>(),
+                                           surface.cloud.normals[q].cast<double>(), frame.positions_mm[i].cast<double>(),
+                                           &gradient);
+    by_step[frame.step[i]].first += r, ++by_step[frame.step[i]].second;
+    sum += r, sum_sq += r * r, ++count;
+  }
+  const double mean = count ? sum / count : 0.0;  // the common offset (PrintSlantBias) is left out
+  double mean_sq = 0;
+  int steps = 0;
+  for (const auto& [step, s] : by_step)
+    if (s.second >= 20) mean_sq += std::pow(s.first / s.second - mean, 2), ++steps;
+  std::printf("  points' spread %.1f um; spread of the %d steps' mean offsets %.1f um\n",
+              count ? 1000 * std::sqrt(std::max(0.0, sum_sq / count - mean * mean)) : 0.0,
+              steps, steps ? 1000 * std::sqrt(mean_sq / steps) : 0.0);
+}
+
 // --to-truth: each frame's finest-level ICP against the true surface (its vertices, posed as in
 // that frame), started from the true pose. Where the frame's own points pull it off the truth,
 // its data differ systematically from the true surface (docs/merging.md, "What the frames
@@ -82,6 +112,7 @@ void FramesAgainstTruth(const std::vector<core::PointCloud>& objects, const app:
                 r.fitness, r.rms_mm, core::RotationAngleDeg(r.target_from_source),
                 core::TranslationAtMm(r.target_from_source, centre));
     PrintSlantBias(*source.ptrs.back(), *target.ptrs.back(), truth.calibration.camera_from_world.inverse().translation());
+    PrintStepSpread(objects[f], *target.ptrs.back());
   }
 }
 
