@@ -38,9 +38,9 @@ struct IcpLevel {
 
 struct IcpOptions {
   // Color guides the coarse levels (where geometry alone can slide along smooth, symmetric
-  // regions); the finest level is geometric only: shading changes as the object turns under
-  // the rig's light, so a color term there pulls by a few hundredths of a degree (measured,
-  // docs/merging.md).
+  // regions); the finest level has no luminance term: shading changes as the object turns under
+  // the rig's light, so a luminance term there pulls by a few hundredths of a degree (measured,
+  // docs/merging.md). It may have the shading-free chromaticity term (chromaticity_weight).
   std::vector<IcpLevel> levels = {{2.0f, 6.0f, 20, true, 1e-4, 1e-3},
                                    {1.0f, 2.0f, 20, true, 2e-5, 2e-4},
                                    {0.5f, 0.8f, 30, false, 5e-6, 5e-5, 0, true}};
@@ -51,7 +51,9 @@ struct IcpOptions {
   // 2017, Eq. 10, with chromaticity for intensity). Shading scales r, g and b alike, so X does not
   // change as the object turns under the light (the luminance does: docs/merging.md), and the
   // paint's borders pin the sliding a smooth body's geometry leaves free. Units: mm^2 per unit
-  // of chromaticity squared. 0: off.
+  // of chromaticity squared. 0: off. Off by default: on 16-frame sim:ideal scans (mu = 10) it
+  // took the dark vase's worst frame from 0.069-0.071 to 0.058-0.063 degrees but left the
+  // pebble's at 0.20-0.22 and made the pebble on sim (speckle on) worse (docs/merging.md).
   double chromaticity_weight = 0;
   // Cauchy scale of the chromaticity residual: pairs whose colors differ much more than this
   // (a highlight, a dark point's noise) count little.
