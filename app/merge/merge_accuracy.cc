@@ -1,6 +1,8 @@
 #include "app/merge/merge_accuracy.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/registration/point_tree.h"
 #include "core/registration/pose_graph.h"
@@ -56,16 +58,21 @@ core::TriangleMesh ObjectInModel(const GroundTruth& truth) {
   return mesh;
 }
 
-double MeasureCoverage(const core::PointCloud& model, const std::vector<core::PointCloud>& frames,
-                       const GroundTruth& truth, const CoverageOptions& o) {
-  const std::vector<Eigen::Vector3f> samples = SampleSurface(ObjectInModel(truth), o.sample_mm);
-  std::vector<core::PointTree> frame_trees;
+std::vector<core::PointTree> FrameTreesAtTruePoses(const std::vector<core::PointCloud>& frames, const GroundTruth& truth) {
+  std::vector<core::PointTree> trees;
   for (std::size_t f = 0; f < frames.size() && f < truth.model_from_frame.size(); ++f) {
     std::vector<Eigen::Vector3f> moved = frames[f].positions_mm;
     const Eigen::Isometry3f t = truth.model_from_frame[f].cast<float>();
     for (auto& p : moved) p = t * p;
-    frame_trees.emplace_back(std::move(moved));
+    trees.emplace_back(std::move(moved));
   }
+  return trees;
+}
+
+double MeasureCoverage(const core::PointCloud& model, const std::vector<core::PointCloud>& frames,
+                       const GroundTruth& truth, const CoverageOptions& o) {
+  const std::vector<Eigen::Vector3f> samples = SampleSurface(ObjectInModel(truth), o.sample_mm);
+  const std::vector<core::PointTree> frame_trees = FrameTreesAtTruePoses(frames, truth);
   const core::PointTree model_tree(model.positions_mm);
   std::size_t seen = 0, covered = 0;
 #pragma omp parallel for reduction(+ : seen, covered) schedule(static)
@@ -78,7 +85,14 @@ double MeasureCoverage(const core::PointCloud& model, const std::vector<core::Po
     if (!is_seen) continue;
     ++seen;
     float d2 = 0;
-    covered += model_tree.Nearest(samples[s], &d2) >= 0 && d2 < o.covered_mm * o.covered_mm;
+    const bool c = model_tree.Nearest(samples[s], &d2) >= 0 && d2 < o.covered_mm * o.covered_mm;
+    covered += c;
+    if (!c && std::getenv("DEBUG_UNCOVERED")) {
+      float best = 1e9f;
+      for (const auto& tree : frame_trees) { float e2 = 0; if (tree.Nearest(samples[s], &e2) >= 0) best = std::min(best, e2); }
+#pragma omp critical
+      std::fprintf(stderr, "U %f %f %f %f %f\n", samples[s].x(), samples[s].y(), samples[s].z(), std::sqrt(best), std::sqrt(d2));
+    }
   }
   return seen ? double(covered) / double(seen) : 0.0;
 }

@@ -11,6 +11,7 @@
 
 #include "app/evaluation/ground_truth.h"
 #include "core/geometry/point_cloud.h"
+#include "core/registration/point_tree.h"
 
 namespace colorscan::app {
 
@@ -34,6 +35,10 @@ struct CoverageOptions {
 
 // Points spread over every triangle of `mesh` about sample_mm apart, and its vertices.
 std::vector<Eigen::Vector3f> SampleMeshSurface(const core::TriangleMesh& mesh, float sample_mm);
+
+// Each frame's points (world coordinates) moved by its true pose into the model frame, one
+// nearest-point tree per frame (the frames past the truth's poses are left out).
+std::vector<core::PointTree> FrameTreesAtTruePoses(const std::vector<core::PointCloud>& frames, const GroundTruth& truth);
 
 // Coverage (0..1, higher is better) of `model` (model frame) over the object surface the frames
 // saw; frames are in their own (world) coordinates.

@@ -10,18 +10,6 @@
 namespace colorscan::app {
 namespace {
 
-// The frames' points at their true poses in the model frame, one tree each.
-std::vector<core::PointTree> FramesAtTruePoses(const std::vector<core::PointCloud>& frames, const GroundTruth& truth) {
-  std::vector<core::PointTree> trees;
-  for (std::size_t f = 0; f < frames.size() && f < truth.model_from_frame.size(); ++f) {
-    std::vector<Eigen::Vector3f> moved = frames[f].positions_mm;
-    const Eigen::Isometry3f t = truth.model_from_frame[f].cast<float>();
-    for (auto& p : moved) p = t * p;
-    trees.emplace_back(std::move(moved));
-  }
-  return trees;
-}
-
 struct VertexTruth {
   std::uint64_t seen_by = 0;             // a bit per frame (the first 64)
   Eigen::Vector3f offset_mm, color_error;  // vertex minus its closest true point; mesh color minus true color
@@ -79,7 +67,7 @@ MeshAccuracy MeasureMeshAccuracy(const core::TriangleMesh& mesh, const std::vect
   CoverageOptions coverage;
   coverage.covered_mm = o.covered_mm;
   a.coverage = MeasureCoverage(spread, frames, truth, coverage);
-  MeasureSteps(mesh, CompareVertices(mesh, FramesAtTruePoses(frames, truth), truth, o.seen_mm), &a);
+  MeasureSteps(mesh, CompareVertices(mesh, FrameTreesAtTruePoses(frames, truth), truth, o.seen_mm), &a);
   return a;
 }
 

@@ -148,7 +148,7 @@ std::string FrameRegistrationOptions::Validate() const {
 
 std::vector<PointCloud> ObjectPoints(const std::vector<PointCloud>& frames, const FrameRegistrationOptions& o) {
   std::vector<PointCloud> objects = frames;
-  if (o.remove_support) RemoveSupport(&objects, o.support);
+  if (o.remove_support) RemoveSupport(&objects, o.support, o.turntable ? o.turntable->model_from_frame : std::vector<Eigen::Isometry3d>{});
   return objects;
 }
 
@@ -164,7 +164,8 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
   std::vector<PointCloud> objects = frames;
   progress.Report("support removal", 0, 1);
   auto stage_start = Clock::now();
-  if (o.remove_support) result.support = RemoveSupport(&objects, o.support);
+  if (o.remove_support)  // on a turntable the object turns with the platter (support_removal.h)
+    result.support = RemoveSupport(&objects, o.support, o.turntable ? o.turntable->model_from_frame : std::vector<Eigen::Isometry3d>{});
   result.seconds_support = SecondsSince(stage_start);
   stage_start = Clock::now();
   for (const auto& obj : objects) result.object_points.push_back(obj.size());

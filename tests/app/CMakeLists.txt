@@ -102,4 +102,6 @@ add_dependencies(test_planar_cli colorscan-cli)
 colorscan_test(test_color_wizard SOURCES test_color_wizard.cc LIBS colorscan_app LABELS app)
 # The turntable: the simulated one, its axis calibrated, a scan merged from its seeds, a wrong axis.
 colorscan_test(test_turntable SOURCES test_turntable.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+# Support removal against the simulator's truth: a vase flipped onto its lip keeps its walls' foot.
+colorscan_test(test_support_removal_sim SOURCES test_support_removal_sim.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 target_link_libraries(test_turntable PRIVATE nlohmann_json::nlohmann_json)

@@ -18,36 +18,26 @@
 #include "core/io/ply.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
+#include "tests/app/small_merge_project.h"
 
 namespace colorscan::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Frames 0-4 upright and 5-6 flipped over (hardware/sim/sim_world.cc).
-constexpr int kFrames = 7;
+constexpr int kFrames = testing_support::kSmallMergeProjectFrames;  // 0-4 upright, 5-6 flipped
 
 class MergeEndToEnd : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = (fs::temp_directory_path() / ("colorscan_merge_e2e_" + std::to_string(::getpid()))).string();
-    fs::remove_all(root_);
+    root_ = testing_support::ScanSmallMergeProject("colorscan_merge_e2e");
     project_ = root_ + "/project";
-    PrepareOutputDirectory(project_, false);
-    hw::Rig rig = hw::OpenRig("sim:ideal", {"", 3});
-    ScanOptions scan;
-    scan.frames = kFrames;
-    scan.project_dir = project_;
-    scan.frame.step_stride = 3;
-    core::SilentProgress progress;
-    ScanProject(rig, rig.simulation->true_calibration(), "sim:ideal", "simulator truth", scan, progress);
-    // No processing may read the ground truth: it is out of the project while the merge runs.
-    fs::rename(project_ + "/ground_truth", root_ + "/ground_truth");
     MergeOptions options;
     options.project_dir = project_;
+    core::SilentProgress progress;
     result_ = new MergeResult(RunMerge(options, progress));
     truth_ = new GroundTruth(ReadGroundTruth(root_ + "/ground_truth"));
-    for (int f = 0; f < kFrames; ++f) frames_.push_back(core::ReadPly(project_ + "/" + FrameFileName(f)));
+    frames_ = testing_support::ReadProjectFrames(project_, kFrames);
   }
   static void TearDownTestSuite() {
     delete result_;

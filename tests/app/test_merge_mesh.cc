@@ -17,6 +17,7 @@
 #include "core/io/ply.h"
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
+#include "tests/app/small_merge_project.h"
 #include "tests/core/open3d_check.h"
 
 namespace colorscan::app {
@@ -24,31 +25,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The project of test_merge_end_to_end: frames 0-4 upright, 5-6 flipped (hardware/sim/sim_world.cc).
-// (On its first 5 frames alone the mesh covers 99.1 %: docs/merging.md, "The mesh".)
-constexpr int kFrames = 7;
+// The project of test_merge_end_to_end: frames 0-4 upright, 5-6 flipped (small_merge_project.h).
+constexpr int kFrames = testing_support::kSmallMergeProjectFrames;
 
 class MergeMesh : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = (fs::temp_directory_path() / ("colorscan_merge_mesh_" + std::to_string(::getpid()))).string();
-    fs::remove_all(root_);
+    root_ = testing_support::ScanSmallMergeProject("colorscan_merge_mesh");
     const std::string project = root_ + "/project";
-    PrepareOutputDirectory(project, false);
-    hw::Rig rig = hw::OpenRig("sim:ideal", {"", 3});
-    ScanOptions scan;
-    scan.frames = kFrames;
-    scan.project_dir = project;
-    scan.frame.step_stride = 3;
-    core::SilentProgress progress;
-    ScanProject(rig, rig.simulation->true_calibration(), "sim:ideal", "simulator truth", scan, progress);
-    fs::rename(project + "/ground_truth", root_ + "/ground_truth");  // no processing reads it
     MergeOptions options;
     options.project_dir = project;
     options.mesh_path = root_ + "/mesh.ply";
+    core::SilentProgress progress;
     RunMerge(options, progress);
     truth_ = new GroundTruth(ReadGroundTruth(root_ + "/ground_truth"));
-    for (int f = 0; f < kFrames; ++f) frames_.push_back(core::ReadPly(project + "/" + FrameFileName(f)));
+    frames_ = testing_support::ReadProjectFrames(project, kFrames);
     mesh_ = new core::TriangleMesh(core::ReadPlyMesh(options.mesh_path));
   }
   static void TearDownTestSuite() {

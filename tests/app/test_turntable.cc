@@ -19,7 +19,9 @@
 #include "core/common/errors.h"
 #include "core/io/atomic_file.h"
 #include "hardware/rig.h"
+#include "core/io/ply.h"
 #include "hardware/sim/sim_world.h"
+#include "tests/app/support_truth.h"
 
 namespace colorscan::app {
 namespace {
@@ -143,6 +145,19 @@ TEST_F(TurntableScan, TheSupportTurningWithTheObjectIsStillRemoved) {
     for (const auto& p : merge_->registration.objects[f].positions_mm) below += p.z() < 0.0f;
     EXPECT_EQ(below, 0u) << "frame " << f;
   }
+}
+
+TEST_F(TurntableScan, TheObjectTurningWithThePlatterIsKeptAndThePlatterRemoved) {
+  // Against the truth (each frame point is the object's when closer to the posed object than
+  // to the platter): the merge's support removal, told by the calibrated turntable that the
+  // object turns with the platter, keeps the object and leaves none of the platter.
+  std::vector<core::PointCloud> frames;
+  for (int f = 0; f < kFrames; ++f) frames.push_back(core::ReadPly(project_ + "/" + FrameFileName(f)));
+  const testing_support::SupportTally t =
+      testing_support::TallyKept(frames, testing_support::ObjectLabels(frames, *truth_), merge_->registration.objects);
+  ASSERT_GT(t.support, 10000u);
+  EXPECT_GE(double(t.object_kept), 0.998 * double(t.object));
+  EXPECT_LE(double(t.support_kept), 0.001 * double(t.support));
 }
 
 TEST_F(TurntableScan, AWrongAxisIsReportedAndTheFeaturesPlaceTheFrames) {

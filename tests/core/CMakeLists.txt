@@ -27,6 +27,7 @@ target_compile_definitions(test_core PRIVATE COLORSCAN_TEST_DATA_DIR="${CMAKE_CU
 # Registration and fusion on synthetic views of the simulator's figurine (known transforms).
 colorscan_test(test_registration
   SOURCES test_registration.cc test_fusion.cc test_sparse_tsdf.cc test_mesh_topology.cc test_self_depth_noise.cc
+          test_support_removal.cc
   LIBS colorscan_hardware colorscan_core
   LABELS core)
 # The session log alone (it links only colorscan_log), so it also builds quickly under ThreadSanitizer.
