@@ -1,8 +1,6 @@
 #include "app/merge/merge_accuracy.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/registration/point_tree.h"
 #include "core/registration/pose_graph.h"
@@ -85,14 +83,7 @@ double MeasureCoverage(const core::PointCloud& model, const std::vector<core::Po
     if (!is_seen) continue;
     ++seen;
     float d2 = 0;
-    const bool c = model_tree.Nearest(samples[s], &d2) >= 0 && d2 < o.covered_mm * o.covered_mm;
-    covered += c;
-    if (!c && std::getenv("DEBUG_UNCOVERED")) {
-      float best = 1e9f;
-      for (const auto& tree : frame_trees) { float e2 = 0; if (tree.Nearest(samples[s], &e2) >= 0) best = std::min(best, e2); }
-#pragma omp critical
-      std::fprintf(stderr, "U %f %f %f %f %f\n", samples[s].x(), samples[s].y(), samples[s].z(), std::sqrt(best), std::sqrt(d2));
-    }
+    covered += model_tree.Nearest(samples[s], &d2) >= 0 && d2 < o.covered_mm * o.covered_mm;
   }
   return seen ? double(covered) / double(seen) : 0.0;
 }

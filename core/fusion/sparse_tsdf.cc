@@ -1,7 +1,6 @@
 #include "core/fusion/sparse_tsdf.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <unordered_map>
 
 #include <Eigen/Geometry>
@@ -34,8 +33,7 @@ Volume Integrate(const PointCloud& cloud, const TsdfOptions& o) {
   // The footprint bridges the gaps between a sparse scan's laser lines (every third step: about
   // 0.6 mm), which a narrower one leaves as holes; its Gaussian keeps the same shape at any size.
   const float footprint_sq = o.footprint_voxels * o.footprint_voxels * v * v;
-  float sigma_sq = footprint_sq / 2.25f;
-  if (const char* e = std::getenv("DBG_SIGMA")) sigma_sq = std::atof(e) * std::atof(e) * v * v;
+  const float sigma_sq = footprint_sq / 2.25f;
   const int reach = int(std::ceil(std::max(truncation, o.footprint_voxels * v) / v));
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3f p = cloud.positions_mm[i], n = cloud.normals[i];
@@ -171,11 +169,7 @@ std::string TsdfOptions::Validate() const {
   return {};
 }
 
-TriangleMesh IntegrateAndExtract(const PointCloud& cloud, const TsdfOptions& o_in) {
-  TsdfOptions o = o_in;
-  if (const char* e = std::getenv("DBG_FOOT")) o.footprint_voxels = std::atof(e);
-  if (const char* e = std::getenv("DBG_MINW")) o.min_weight = std::atof(e);
-  if (const char* e = std::getenv("DBG_SIGMA")) o.truncation_voxels = o.truncation_voxels;
+TriangleMesh IntegrateAndExtract(const PointCloud& cloud, const TsdfOptions& o) {
   if (const std::string bad = o.Validate(); !bad.empty()) throw InputError("mesh options: " + bad);
   if (!cloud.empty() && !cloud.has_normals()) throw InputError("mesh: the cloud has no normals");
   const Volume volume = Integrate(cloud, o);
