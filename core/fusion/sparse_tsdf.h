@@ -16,7 +16,11 @@ namespace colorscan::core {
 struct TsdfOptions {
   float voxel_mm = 0.4f;          // edge of a voxel
   float truncation_voxels = 2.5f; // the band on each side of the surface, in voxels
-  float min_weight = 0.3f;        // voxels with less integrated weight count as unseen (no surface there)
+  // Voxels with less integrated weight count as unseen (no surface there). Past the last points
+  // of a frame the footprint's Gaussian tail is all a voxel gets: at 0.3 the mesh ended about a
+  // voxel short of that rim (5-frame project: coverage 0.9912); at 0.15 it reaches it (0.9954)
+  // with the vertices' RMS at 0.045 mm (0.042 before; docs/merging.md, "The mesh").
+  float min_weight = 0.15f;
   float footprint_voxels = 2.0f;  // a point writes voxels this far across its normal (Gaussian weight, sigma = footprint / 1.5)
   std::string Validate() const;   // empty when valid, else names the bad field
 };
