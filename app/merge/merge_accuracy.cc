@@ -56,16 +56,21 @@ core::TriangleMesh ObjectInModel(const GroundTruth& truth) {
   return mesh;
 }
 
-double MeasureCoverage(const core::PointCloud& model, const std::vector<core::PointCloud>& frames,
-                       const GroundTruth& truth, const CoverageOptions& o) {
-  const std::vector<Eigen::Vector3f> samples = SampleSurface(ObjectInModel(truth), o.sample_mm);
-  std::vector<core::PointTree> frame_trees;
+std::vector<core::PointTree> FrameTreesAtTruePoses(const std::vector<core::PointCloud>& frames, const GroundTruth& truth) {
+  std::vector<core::PointTree> trees;
   for (std::size_t f = 0; f < frames.size() && f < truth.model_from_frame.size(); ++f) {
     std::vector<Eigen::Vector3f> moved = frames[f].positions_mm;
     const Eigen::Isometry3f t = truth.model_from_frame[f].cast<float>();
     for (auto& p : moved) p = t * p;
-    frame_trees.emplace_back(std::move(moved));
+    trees.emplace_back(std::move(moved));
   }
+  return trees;
+}
+
+double MeasureCoverage(const core::PointCloud& model, const std::vector<core::PointCloud>& frames,
+                       const GroundTruth& truth, const CoverageOptions& o) {
+  const std::vector<Eigen::Vector3f> samples = SampleSurface(ObjectInModel(truth), o.sample_mm);
+  const std::vector<core::PointTree> frame_trees = FrameTreesAtTruePoses(frames, truth);
   const core::PointTree model_tree(model.positions_mm);
   std::size_t seen = 0, covered = 0;
 #pragma omp parallel for reduction(+ : seen, covered) schedule(static)
