@@ -22,3 +22,7 @@ colorscan_warnings(colorscan-merge-eval)
 add_executable(colorscan-merge-pairs merge_pairs_main.cc)
 target_link_libraries(colorscan-merge-pairs PRIVATE colorscan_app)
 colorscan_warnings(colorscan-merge-pairs)
+# colorscan-fusion-breakdown: a merged project's model error broken down (docs/merging.md, "Speckle").
+add_executable(colorscan-fusion-breakdown fusion_breakdown_main.cc)
+target_link_libraries(colorscan-fusion-breakdown PRIVATE colorscan_app nlohmann_json::nlohmann_json)
+colorscan_warnings(colorscan-fusion-breakdown)

@@ -40,6 +40,7 @@ colorscan_library(colorscan_core
   frame/organized_frame.cc
   geometry/model_frame.cc
   fusion/cloud_fusion.cc
+  fusion/surface_projection.cc
   fusion/mesh_cleanup.cc
   fusion/mesh_topology.cc
   fusion/sparse_tsdf.cc

@@ -5,6 +5,7 @@
 
 #include "core/common/errors.h"
 #include "core/registration/cloud_geometry.h"
+#include "core/registration/point_tree.h"
 
 namespace colorscan::core {
 namespace {
@@ -37,6 +38,19 @@ std::vector<std::vector<std::int32_t>> AssignVoxels(const std::vector<FusionFram
   positions->resize(sums.size());
   for (std::size_t v = 0; v < sums.size(); ++v) (*positions)[v] = (sums[v] / counts[v]).cast<float>();
   return voxel_of;
+}
+
+// Every frame's points in the model frame, in one tree.
+PointTree AllPointsInModel(const std::vector<FusionFrame>& frames) {
+  std::vector<Eigen::Vector3f> all;
+  std::size_t total = 0;
+  for (const auto& f : frames) total += f.points->size();
+  all.reserve(total);
+  for (const auto& f : frames) {
+    const Eigen::Isometry3f t = f.model_from_frame.cast<float>();
+    for (const auto& p : f.points->positions_mm) all.push_back(t * p);
+  }
+  return PointTree(std::move(all));
 }
 
 Eigen::Vector3d LogColor(const Rgb8& c) {
@@ -92,6 +106,7 @@ std::string CloudFusionOptions::Validate() const {
   if (!(voxel_mm > 0.01f && voxel_mm < 50)) return "voxel_mm must be in (0.01, 50) mm";
   if (normal_neighbours < 5) return "normal_neighbours must be at least 5";
   if (gain_iterations < 1) return "gain_iterations must be at least 1";
+  if (const std::string bad = surface.Validate(); !bad.empty()) return "surface: " + bad;
   return {};
 }
 
@@ -105,6 +120,15 @@ CloudFusionResult FuseClouds(const std::vector<FusionFrame>& frames, const Cloud
   }
   const auto voxel_of = AssignVoxels(frames, o.voxel_mm, &result.cloud.positions_mm);
   const std::size_t voxels = result.cloud.size();
+  result.frames_per_point.assign(voxels, 0);
+  {
+    std::vector<std::int32_t> last_frame(voxels, -1);
+    for (std::size_t f = 0; f < frames.size(); ++f)
+      for (const auto v : voxel_of[f])
+        if (last_frame[v] != std::int32_t(f)) last_frame[v] = std::int32_t(f), ++result.frames_per_point[v];
+  }
+  if (o.project_onto_surface && voxels > 0)
+    result.cloud.positions_mm = ProjectOntoLocalSurface(result.cloud.positions_mm, AllPointsInModel(frames), {}, o.surface).positions_mm;
   // Normals face the cameras that saw each voxel.
   std::vector<Eigen::Vector3f> toward_camera(voxels, Eigen::Vector3f::Zero());
   for (std::size_t f = 0; f < frames.size(); ++f) {

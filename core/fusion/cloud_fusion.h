@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/fusion/surface_projection.h"
 #include "core/geometry/point_cloud.h"
 
 namespace colorscan::core {
@@ -22,6 +23,10 @@ struct CloudFusionOptions {
   int normal_neighbours = 16;    // PCA neighbourhood for the fused cloud's normals
   bool compensate_exposure = true;
   int gain_iterations = 20;      // alternations of the gain solve
+  // Each fused point moved onto the robust local surface of all frames' points around it
+  // (surface_projection.h): what brings the model below a single frame's speckle noise.
+  bool project_onto_surface = true;
+  SurfaceProjectionOptions surface;
   std::string Validate() const;  // empty when valid, else names the bad field
 };
 
@@ -35,6 +40,7 @@ struct CloudFusionResult {
   PointCloud cloud;                  // model frame: positions, colors, normals, curvature
   std::vector<Eigen::Vector3d> gains;  // per frame, per channel (frame 0: 1, 1, 1)
   std::size_t input_points = 0;
+  std::vector<std::uint16_t> frames_per_point;  // per output point: how many frames fed it
 };
 
 CloudFusionResult FuseClouds(const std::vector<FusionFrame>& frames, const CloudFusionOptions& options = {});

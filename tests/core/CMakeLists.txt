@@ -38,3 +38,5 @@ colorscan_test(test_vdi2634 SOURCES test_vdi2634.cc LIBS colorscan_core LABELS c
 colorscan_test(test_opencv_yaml SOURCES test_opencv_yaml.cc LIBS colorscan_core opencv_core LABELS core)
 # The turntable axis fit on synthetic views with a known axis, and its calibration-file block.
 colorscan_test(test_turntable_axis SOURCES test_turntable_axis.cc LIBS colorscan_core LABELS core)
+# Fusion's projection onto robust local planes, on noisy planes and spheres (known answers).
+colorscan_test(test_surface_projection SOURCES test_surface_projection.cc LIBS colorscan_core LABELS core)
