@@ -103,3 +103,6 @@ colorscan_test(test_color_wizard SOURCES test_color_wizard.cc LIBS colorscan_app
 # The turntable: the simulated one, its axis calibrated, a scan merged from its seeds, a wrong axis.
 colorscan_test(test_turntable SOURCES test_turntable.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 target_link_libraries(test_turntable PRIVATE nlohmann_json::nlohmann_json)
+# Issue 5's model figure on `sim` with speckle: a small project merged, the model against 1.2x the speckle limit.
+colorscan_test(test_merge_speckle SOURCES test_merge_speckle.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+target_link_libraries(test_merge_speckle PRIVATE nlohmann_json::nlohmann_json)
