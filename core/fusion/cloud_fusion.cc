@@ -40,6 +40,16 @@ std::vector<std::vector<std::int32_t>> AssignVoxels(const std::vector<FusionFram
   return voxel_of;
 }
 
+// How many frames have a point in each voxel.
+std::vector<std::uint16_t> FramesPerVoxel(const std::vector<std::vector<std::int32_t>>& voxel_of, std::size_t voxels) {
+  std::vector<std::uint16_t> count(voxels, 0);
+  std::vector<std::int32_t> last_frame(voxels, -1);
+  for (std::size_t f = 0; f < voxel_of.size(); ++f)
+    for (const auto v : voxel_of[f])
+      if (last_frame[v] != std::int32_t(f)) last_frame[v] = std::int32_t(f), ++count[v];
+  return count;
+}
+
 // Every frame's points in the model frame, in one tree.
 PointTree AllPointsInModel(const std::vector<FusionFrame>& frames) {
   std::vector<Eigen::Vector3f> all;
@@ -120,15 +130,13 @@ CloudFusionResult FuseClouds(const std::vector<FusionFrame>& frames, const Cloud
   }
   const auto voxel_of = AssignVoxels(frames, o.voxel_mm, &result.cloud.positions_mm);
   const std::size_t voxels = result.cloud.size();
-  result.frames_per_point.assign(voxels, 0);
-  {
-    std::vector<std::int32_t> last_frame(voxels, -1);
-    for (std::size_t f = 0; f < frames.size(); ++f)
-      for (const auto v : voxel_of[f])
-        if (last_frame[v] != std::int32_t(f)) last_frame[v] = std::int32_t(f), ++result.frames_per_point[v];
+  result.frames_per_point = FramesPerVoxel(voxel_of, voxels);
+  // The voxel averages only average what shares a cell; the fit averages over all frames'
+  // points around each (surface_projection.h), which is what beats one frame's speckle.
+  if (o.project_onto_surface && voxels > 0) {
+    const PointTree all_points = AllPointsInModel(frames);
+    result.cloud.positions_mm = ProjectOntoLocalSurface(result.cloud.positions_mm, all_points, {}, o.surface).positions_mm;
   }
-  if (o.project_onto_surface && voxels > 0)
-    result.cloud.positions_mm = ProjectOntoLocalSurface(result.cloud.positions_mm, AllPointsInModel(frames), {}, o.surface).positions_mm;
   // Normals face the cameras that saw each voxel.
   std::vector<Eigen::Vector3f> toward_camera(voxels, Eigen::Vector3f::Zero());
   for (std::size_t f = 0; f < frames.size(); ++f) {

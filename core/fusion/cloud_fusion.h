@@ -1,12 +1,15 @@
 #pragma once
 // Fusion of registered frames into one colored point cloud (issue 5, step 6): the frames'
 // points, moved into the model frame, are averaged per voxel (where frames overlap, their
-// noise averages too). Colors are blended across the frames that saw a voxel with weights
-// by viewing angle (cos^2 of the angle between the surface normal and the direction to that
-// frame's camera) and by line quality, after each frame's exposure is compensated: per-frame,
+// noise averages too), then each voxel's point is moved onto a robust plane fitted over all
+// frames' points around it (surface_projection.h: a cell fed by one frame keeps that frame's
+// whole speckle error, docs/merging.md "Speckle"). Colors are blended across the frames that
+// saw a voxel with weights by viewing angle (cos^2 of the angle between the surface normal and
+// the direction to that frame's camera) and by line quality, after each frame's exposure is compensated: per-frame,
 // per-channel gains solved in the log domain so that overlapping frames agree, frame 0 fixed.
 // That leaves no seam where one frame's contribution ends.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
