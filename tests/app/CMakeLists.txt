@@ -110,3 +110,6 @@ colorscan_test(test_turntable SOURCES test_turntable.cc LIBS colorscan_app LABEL
 # Support removal against the simulator's truth: a vase flipped onto its lip keeps its walls' foot.
 colorscan_test(test_support_removal_sim SOURCES test_support_removal_sim.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 target_link_libraries(test_turntable PRIVATE nlohmann_json::nlohmann_json)
+# Issue 5's model figure on `sim` with speckle: a small project merged, the model against 1.2x the speckle limit.
+colorscan_test(test_merge_speckle SOURCES test_merge_speckle.cc LIBS colorscan_app LABELS app ONE_PROCESS)
+target_link_libraries(test_merge_speckle PRIVATE nlohmann_json::nlohmann_json)
