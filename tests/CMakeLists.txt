@@ -1,6 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Sanitizer builds run several times slower (docs/reliability.md): there a test's own TIMEOUT,
+# which wins over the test preset's, and the test discovery's are scaled by this factor.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(COLORSCAN_TEST_TIMEOUT_SCALE 5)
+else()
+  set(COLORSCAN_TEST_TIMEOUT_SCALE 1)
+endif()
+
+# colorscan_test_timeout(SECONDS TEST...): the release timeout of these tests, scaled.
+function(colorscan_test_timeout seconds)
+  math(EXPR scaled "${seconds} * ${COLORSCAN_TEST_TIMEOUT_SCALE}")
+  set_tests_properties(${ARGN} PROPERTIES TIMEOUT ${scaled})
+endfunction()
+
 # colorscan_test(NAME SOURCES ... LIBS ... LABELS ... [ONE_PROCESS]): one GoogleTest
 # executable. Each test becomes its own ctest entry, unless ONE_PROCESS: then the executable
 # runs once as one entry (for suites whose fixture does expensive work once, like a scan).
@@ -13,7 +27,8 @@ function(colorscan_test name)
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+    math(EXPR discovery_timeout "60 * ${COLORSCAN_TEST_TIMEOUT_SCALE}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout} PROPERTIES LABELS "${ARG_LABELS}")
   endif()
 endfunction()
 

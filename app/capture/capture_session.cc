@@ -46,7 +46,7 @@ hw::Picture GrabLaserPicture(hw::Rig& rig, const CaptureOptions& options, hw::La
   rig.laser->SetOn(true);
   hw::LaserOffGuard off(*rig.laser);
   hw::Picture picture = GrabOnce(rig, options);
-  if (watchdog.Tripped()) throw core::RuntimeError("laser watchdog: " + watchdog.Reason() + "; the laser is off");
+  watchdog.ThrowIfTripped();
   return picture;
 }
 

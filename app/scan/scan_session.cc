@@ -33,6 +33,9 @@ void Reconnect(hw::Rig& rig, bool laser_picture, hw::LaserWatchdog& watchdog) {
     throw;
   }
   watchdog.Kick();
+  // A trip while the camera was away (the interlock opened, or the reopening stalled) ends the
+  // frame here: turning the laser back on for the retried picture would undo the watchdog.
+  watchdog.ThrowIfTripped();
   if (laser_picture) rig.laser->SetOn(true);
 }
 
@@ -63,7 +66,7 @@ hw::Picture GrabLaserPicture(hw::Rig& rig, const FrameScanOptions& options, hw::
   hw::Picture picture = GrabWithRetries(rig, options, watchdog, reconnects_left, true);
   // Tripped during the picture: it may have been taken with the laser off, and the controlling
   // thread was not in control; the frame fails rather than use it.
-  if (watchdog.Tripped()) throw core::RuntimeError("laser watchdog: " + watchdog.Reason() + "; the laser is off");
+  watchdog.ThrowIfTripped();
   return picture;
 }
 

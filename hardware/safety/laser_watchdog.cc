@@ -1,5 +1,7 @@
 #include "hardware/safety/laser_watchdog.h"
 
+#include "core/common/errors.h"
+
 namespace colorscan::hw {
 namespace {
 std::int64_t NowNs() {
@@ -27,6 +29,10 @@ void LaserWatchdog::Kick() { last_kick_ns_.store(NowNs()); }
 std::string LaserWatchdog::Reason() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return reason_;
+}
+
+void LaserWatchdog::ThrowIfTripped() const {
+  if (Tripped()) throw core::RuntimeError("laser watchdog: " + Reason() + "; the laser is off");
 }
 
 void LaserWatchdog::Trip(const std::string& reason) {

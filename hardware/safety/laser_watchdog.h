@@ -34,6 +34,9 @@ class LaserWatchdog {
   void Kick();
   bool Tripped() const { return tripped_.load(); }
   std::string Reason() const;
+  // Throws core::RuntimeError naming the reason once tripped: the frame or capture that lost
+  // control ends there.
+  void ThrowIfTripped() const;
 
  private:
   void Run();

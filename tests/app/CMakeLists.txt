@@ -23,7 +23,8 @@ add_dependencies(test_cli_formats colorscan-cli)
 # A whole scan whose pictures travel from the simulated rig through a GigE Vision camera on
 # loopback (libaravis's fake-camera API) and the real Aravis backend. Port 3956: never parallel.
 colorscan_test(test_aravis_scan SOURCES test_aravis_scan.cc LIBS colorscan_app LABELS app ONE_PROCESS)
-set_tests_properties(test_aravis_scan PROPERTIES RESOURCE_LOCK gige_vision_port_3956 TIMEOUT 300)
+set_tests_properties(test_aravis_scan PROPERTIES RESOURCE_LOCK gige_vision_port_3956)
+colorscan_test_timeout(300 test_aravis_scan)
 
 # The hardware commands (devices, capture, rig check) with a GigE Vision camera on loopback,
 # and the signal path of a scan. Port 3956: never parallel with the other camera tests.
@@ -32,7 +33,8 @@ target_compile_definitions(test_cli_hardware PRIVATE COLORSCAN_CLI="$<TARGET_FIL
                            COLORSCAN_FAKE_CAMERA="$<TARGET_FILE:colorscan-fake-camera>"
                            COLORSCAN_RESOURCE_DIR="${COLORSCAN_RESOURCE_DIR}")
 add_dependencies(test_cli_hardware colorscan-cli colorscan-fake-camera)
-set_tests_properties(test_cli_hardware PROPERTIES RESOURCE_LOCK gige_vision_port_3956 TIMEOUT 300)
+set_tests_properties(test_cli_hardware PROPERTIES RESOURCE_LOCK gige_vision_port_3956)
+colorscan_test_timeout(300 test_cli_hardware)
 # Calibration on the simulated rig: targets, detection, camera and laser, both wizards.
 colorscan_test(test_calibration_sim SOURCES test_calibration_sim.cc LIBS colorscan_app LABELS app ONE_PROCESS)
 colorscan_test(test_calibration_ideal SOURCES test_calibration_ideal.cc LIBS colorscan_app LABELS app ONE_PROCESS)
@@ -66,7 +68,7 @@ colorscan_test(test_laser_exits SOURCES test_laser_exits.cc LIBS colorscan_app L
 # memory and open files stay flat. Label soak only: `ctest --preset release` excludes it,
 # `ctest --preset soak` runs it (15 minutes measured on the shared, loaded 2-core machine).
 colorscan_test(test_soak SOURCES test_soak.cc LIBS colorscan_app LABELS soak ONE_PROCESS)
-set_tests_properties(test_soak PROPERTIES TIMEOUT 7200)
+colorscan_test_timeout(7200 test_soak)
 # The session log and `colorscan-cli support-bundle`, read back with tar (docs/reliability.md).
 colorscan_test(test_support_bundle SOURCES test_support_bundle.cc LIBS colorscan_core LABELS cli ONE_PROCESS)
 target_compile_definitions(test_support_bundle PRIVATE COLORSCAN_CLI="$<TARGET_FILE:colorscan-cli>")

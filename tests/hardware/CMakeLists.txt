@@ -30,7 +30,8 @@ colorscan_test(test_aravis_camera SOURCES test_aravis_camera.cc LIBS colorscan_h
                LABELS hardware ONE_PROCESS)
 target_compile_definitions(test_aravis_camera PRIVATE COLORSCAN_FAKE_CAMERA="$<TARGET_FILE:colorscan-fake-camera>")
 add_dependencies(test_aravis_camera colorscan-fake-camera)
-set_tests_properties(test_aravis_camera PROPERTIES RESOURCE_LOCK gige_vision_port_3956 TIMEOUT 180)
+set_tests_properties(test_aravis_camera PROPERTIES RESOURCE_LOCK gige_vision_port_3956)
+colorscan_test_timeout(180 test_aravis_camera)
 
 # Faults injected into the simulated rig and at the GPIO line seam (docs/reliability.md).
 colorscan_test(test_device_faults SOURCES test_sim_faults.cc test_gpio_faults.cc LIBS colorscan_app LABELS hardware)

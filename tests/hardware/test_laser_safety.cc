@@ -84,8 +84,12 @@ class ObservedStepper final : public Stepper {
 class LaserRef final : public Laser {
  public:
   explicit LaserRef(Laser& l) : l_(l) {}
-  void SetOn(bool on) override { l_.SetOn(on); }
+  void SetOn(bool on) override {
+    turned_on += on;
+    l_.SetOn(on);
+  }
   bool IsOn() const override { return l_.IsOn(); }
+  std::atomic<int> turned_on{0};  // SetOn(true) calls: a trip must be the last time it rises
 
  private:
   Laser& l_;
@@ -122,7 +126,9 @@ class LaserSafety : public ::testing::Test {
   void SetUp() override {
     sim_->laser->SetOn(false);
     rig_.name = "observed-sim";
-    rig_.laser = std::make_unique<LaserRef>(*sim_->laser);
+    auto laser = std::make_unique<LaserRef>(*sim_->laser);
+    laser_ = laser.get();
+    rig_.laser = std::move(laser);
     rig_.filter = std::make_unique<FilterRef>(*sim_->filter);
     auto camera = std::make_unique<ObservedCamera>(*sim_->camera, *sim_->laser, *sim_->filter);
     camera_ = camera.get();
@@ -157,6 +163,7 @@ class LaserSafety : public ::testing::Test {
 
   static Rig* sim_;
   Rig rig_;
+  LaserRef* laser_ = nullptr;
   ObservedCamera* camera_ = nullptr;
   ObservedStepper* stepper_ = nullptr;
   app::FrameScanOptions options_;
@@ -366,6 +373,33 @@ TEST_F(LaserSafety, AnInterlockThatOpensDuringAPictureTurnsTheLaserOff) {
   EXPECT_NE(failure.find("the interlock opened while the laser was on"), std::string::npos) << failure;
   ASSERT_TRUE(opened);
   EXPECT_FALSE(laser_on_after_opening);
+  EXPECT_FALSE(rig_.laser->IsOn());
+}
+
+// The watchdog trips (the interlock opens) and then the camera is lost in the same laser
+// picture: reopening the camera must not turn the laser on again for the retried picture.
+TEST_F(LaserSafety, ACameraLostAfterTheWatchdogTrippedIsReopenedButTheLaserStaysOff) {
+  rig_.watchdog_timeout = 4000ms;  // the interlock trips it, as in the test above
+  std::atomic<bool> closed{true};
+  rig_.interlock_closed = [&] { return closed.load(); };
+  int turned_on_at_trip = -1;
+  camera_->fault = [&](int grab) {
+    if (grab != kFirstLaserPicture) return;
+    closed = false;
+    if (WaitUntilOff(*rig_.laser)) turned_on_at_trip = laser_->turned_on;
+    throw CameraLostError("camera: control of the camera was lost (test)");
+  };
+  camera_ = nullptr;  // the lost camera is destroyed when it is reopened
+  int reopened = 0;
+  rig_.reopen_camera = [&]() -> std::unique_ptr<Camera> {
+    ++reopened;
+    return std::make_unique<ObservedCamera>(*sim_->camera, *sim_->laser, *sim_->filter);
+  };
+  const std::string failure = ScanFailure();
+  EXPECT_NE(failure.find("the interlock opened while the laser was on"), std::string::npos) << failure;
+  ASSERT_GT(turned_on_at_trip, 0) << "the watchdog did not turn the laser off";
+  EXPECT_EQ(reopened, 1);
+  EXPECT_EQ(laser_->turned_on.load(), turned_on_at_trip);  // never switched on after the trip
   EXPECT_FALSE(rig_.laser->IsOn());
 }
 

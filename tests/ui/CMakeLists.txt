@@ -55,7 +55,8 @@ set_tests_properties(test_ui.dpr2 PROPERTIES ENVIRONMENT "QT_SCALE_FACTOR=2")
 add_test(NAME test_ui_rig COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_rig>)
 add_test(NAME test_ui_calibration COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_workflow> --gtest_filter=CalibrationWizardTest.*)
 add_test(NAME test_ui_merge COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_workflow> --gtest_filter=MergeViewTest.*)
-set_tests_properties(test_ui test_ui.dpr2 test_ui_rig PROPERTIES LABELS gui TIMEOUT 300 RESOURCE_LOCK xvfb)
+set_tests_properties(test_ui test_ui.dpr2 test_ui_rig PROPERTIES LABELS gui RESOURCE_LOCK xvfb)
+colorscan_test_timeout(300 test_ui test_ui.dpr2 test_ui_rig)
 
 # colorscan as its own process: SIGTERM and SIGINT in the alignment mode turn the laser off
 # and quit (docs/reliability.md). Plain GoogleTest: the GUI under test is the child process.
@@ -65,19 +66,23 @@ target_compile_definitions(test_gui_signals PRIVATE COLORSCAN_GUI="$<TARGET_FILE
 add_dependencies(test_gui_signals colorscan)
 colorscan_warnings(test_gui_signals)
 add_test(NAME test_gui_signals COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_gui_signals>)
-set_tests_properties(test_gui_signals PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK xvfb)
-set_tests_properties(test_ui_calibration test_ui_merge PROPERTIES LABELS gui TIMEOUT 900 RESOURCE_LOCK xvfb)
+set_tests_properties(test_gui_signals PROPERTIES LABELS gui RESOURCE_LOCK xvfb)
+colorscan_test_timeout(600 test_gui_signals)
+set_tests_properties(test_ui_calibration test_ui_merge PROPERTIES LABELS gui RESOURCE_LOCK xvfb)
+colorscan_test_timeout(900 test_ui_calibration test_ui_merge)
 
 # The calibration check wizard on the simulated rig (its own executable and ctest test).
 add_executable(test_ui_check pixel_census.cc pixel_census.h test_check_wizard.cc test_main.cc wait_for.h)
 target_link_libraries(test_ui_check PRIVATE colorscan_ui colorscan_app colorscan_core Qt6::Test GTest::gtest)
 colorscan_warnings(test_ui_check)
 add_test(NAME test_ui_check COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_check>)
-set_tests_properties(test_ui_check PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK xvfb)
+set_tests_properties(test_ui_check PROPERTIES LABELS gui RESOURCE_LOCK xvfb)
+colorscan_test_timeout(600 test_ui_check)
 
 # The color chart wizard on the simulated rig (its own executable and ctest test).
 add_executable(test_ui_color pixel_census.cc pixel_census.h sim_window_fixture.h test_color_wizard.cc test_main.cc wait_for.h)
 target_link_libraries(test_ui_color PRIVATE colorscan_ui colorscan_app colorscan_hardware colorscan_core Qt6::Test GTest::gtest)
 colorscan_warnings(test_ui_color)
 add_test(NAME test_ui_color COMMAND ${colorscan_xvfb} $<TARGET_FILE:test_ui_color>)
-set_tests_properties(test_ui_color PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK xvfb)
+set_tests_properties(test_ui_color PROPERTIES LABELS gui RESOURCE_LOCK xvfb)
+colorscan_test_timeout(600 test_ui_color)
