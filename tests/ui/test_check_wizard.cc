@@ -73,6 +73,13 @@ TEST_F(CheckWizardTest, TheCheckPageScansTheSphereBarAndShowsTheFigures) {
     EXPECT_EQ(table->item(row, 3)->text(), pass ? QStringLiteral("pass") : QStringLiteral("FAIL"));
     all_pass = all_pass && pass;
   }
+  // The limits are the rig file's check_limits (resources/rigs/sim-default.json), and say so.
+  const double rig_limits_mm[] = {0.60, 0.05, 0.10};
+  for (int row = 0; row < 3; ++row) {
+    const QString limit = table->item(row, 2)->text();
+    EXPECT_NEAR(limit.split(QLatin1Char(' ')).first().toDouble(), rig_limits_mm[row], 1e-9) << limit.toStdString();
+    EXPECT_TRUE(limit.contains(QLatin1String("(rig "))) << limit.toStdString();
+  }
   // The spacing error on the simulated rig's calibration (the true one): well inside its 0.1 mm limit.
   const double sd_mm = table->item(2, 1)->text().split(QLatin1Char(' ')).first().toDouble();
   EXPECT_LT(std::abs(sd_mm), 0.05);

@@ -130,14 +130,15 @@ class CheckResultPage : public QWizardPage {
  public:
   explicit CheckResultPage(CheckSession* session) {
     setTitle(tr("Check: result"));
-    setSubTitle(tr("VDI/VDE 2634 part 2 figures over all positions, against the artifact's maximum permissible errors."));
+    setSubTitle(tr("VDI/VDE 2634 part 2 figures over all positions, against the rig's acceptance limits (the artifact file's where the rig states none)."));
     verdict_ = new QLabel(this);
     verdict_->setObjectName(QStringLiteral("check_verdict"));
     table_ = new QTableWidget(0, 4, this);
     table_->setObjectName(QStringLiteral("check_figures"));
     table_->setHorizontalHeaderLabels({tr("Figure"), tr("Measured"), tr("Limit (MPE)"), tr("Verdict")});
     table_->horizontalHeader()->setStretchLastSection(true);
-    table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    for (int column = 0; column < 3; ++column)
+      table_->horizontalHeader()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
     table_->verticalHeader()->hide();
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     report_ = new QPlainTextEdit(this);
@@ -158,7 +159,10 @@ class CheckResultPage : public QWizardPage {
     for (const app::CheckFigure& f : report.figures) {
       const int row = table_->rowCount();
       table_->insertRow(row);
-      const QString limit = f.mpe_mm ? tr("%1 mm").arg(*f.mpe_mm, 0, 'f', 3) : tr("none stated");
+      // Where the limit comes from (the rig's datasheet, or the artifact's file where the rig
+      // states none) is what a service engineer signs against, so it is shown beside it.
+      const QString limit = f.mpe_mm ? tr("%1 mm (%2)").arg(*f.mpe_mm, 0, 'f', 3).arg(QString::fromStdString(f.limit_source))
+                                     : tr("none stated");
       const QString verdict = f.mpe_mm ? (f.Passed() ? tr("pass") : tr("FAIL")) : tr("-");
       const QStringList cells = {QStringLiteral("%1 (%2)").arg(QString::fromStdString(f.symbol), QString::fromStdString(f.name)),
                                  tr("%1 mm").arg(f.value_mm, 0, 'f', 4), limit, verdict};
