@@ -27,6 +27,7 @@ struct EdgeEllipse {
   bool ok = false;
   Eigen::Vector2d centre;
   double rms_px = 0;
+  cv::RotatedRect ellipse;  // through the edge points
 };
 
 // Sub-pixel edge points along rays from the blob's centre (where the profile crosses half way
@@ -77,8 +78,55 @@ EdgeEllipse FitEdgeEllipse(const cv::Mat& gray, const cv::RotatedRect& blob) {
   }
   result.rms_px = std::sqrt(sum / edge.size());
   result.centre = {ellipse.center.x, ellipse.center.y};
+  result.ellipse = ellipse;
   result.ok = true;
   return result;
+}
+
+// Pixels whose centre lies within this distance of the edge ellipse (px) may be partly dark;
+// farther in they are wholly the pit's floor, farther out wholly the plate (a pixel's half
+// diagonal, 0.71 px, plus the edge ellipse's error and any blur).
+constexpr double kEdgeBandPx = 2.0;
+
+// The centroid of the pit's darkness w = (plate - I) / (plate - floor), 1 inside the band,
+// measured across it, 0 outside. A pixel integrates its footprint, so the darkness it reads is
+// the dark share of its area: the centroid is the area's (the ellipse's centre), whatever the
+// edge's sub-pixel phase. The half-level crossings between pixel centres are not: on a sharp
+// edge they shift with that phase (0.015 px RMS per centre on the simulated rig).
+Eigen::Vector2d DarknessCentroid(const cv::Mat& gray, const cv::RotatedRect& ellipse) {
+  const double a = ellipse.size.width / 2, b = ellipse.size.height / 2;
+  const double c = std::cos(ellipse.angle * M_PI / 180), s = std::sin(ellipse.angle * M_PI / 180);
+  // Approximate signed distance of a pixel centre from the ellipse (px, inside negative).
+  const auto distance = [&](int u, int v) {
+    const double x = u - ellipse.center.x, y = v - ellipse.center.y;
+    const double xe = c * x + s * y, ye = -s * x + c * y;
+    const double rho = std::sqrt(xe * xe / (a * a) + ye * ye / (b * b));
+    return (rho - 1) * std::sqrt(xe * xe + ye * ye) / std::max(rho, 1e-9);
+  };
+  const int reach = int(std::ceil(std::max(a, b) + 3 * kEdgeBandPx));
+  const int u0 = std::max(0, int(ellipse.center.x) - reach), u1 = std::min(gray.cols - 1, int(ellipse.center.x) + reach);
+  const int v0 = std::max(0, int(ellipse.center.y) - reach), v1 = std::min(gray.rows - 1, int(ellipse.center.y) + reach);
+  double plate = 0, floor = 0;
+  int plate_n = 0, floor_n = 0;
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const double d = distance(u, v);
+      if (d > kEdgeBandPx + 0.5 && d < 3 * kEdgeBandPx) plate += gray.at<float>(v, u), ++plate_n;
+      if (d < -kEdgeBandPx - 0.5) floor += gray.at<float>(v, u), ++floor_n;
+    }
+  if (plate_n == 0 || floor_n == 0) return {ellipse.center.x, ellipse.center.y};
+  plate /= plate_n, floor /= floor_n;
+  if (plate - floor < 10) return {ellipse.center.x, ellipse.center.y};
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+  double mass = 0;
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) {
+      const double d = distance(u, v);
+      if (d > kEdgeBandPx) continue;
+      const double w = d < -kEdgeBandPx ? 1.0 : (plate - gray.at<float>(v, u)) / (plate - floor);
+      moment += w * Eigen::Vector2d(u, v), mass += w;
+    }
+  return mass > 0 ? Eigen::Vector2d(moment / mass) : Eigen::Vector2d(ellipse.center.x, ellipse.center.y);
 }
 
 std::vector<EdgeEllipse> FindPits(const cv::Mat& gray, const PitDetectionOptions& options) {
@@ -96,8 +144,10 @@ std::vector<EdgeEllipse> FindPits(const cv::Mat& gray, const PitDetectionOptions
     if (minor < options.min_diameter_px || major > options.max_diameter_px || minor < 0.2 * major) continue;
     const double ellipse_area = M_PI * box.size.width * box.size.height / 4;
     if (std::abs(cv::contourArea(contour) / ellipse_area - 1) > 0.2) continue;  // not an ellipse
-    const EdgeEllipse pit = FitEdgeEllipse(gray, box);
-    if (pit.ok && pit.rms_px <= options.max_edge_rms_px) pits.push_back(pit);
+    EdgeEllipse pit = FitEdgeEllipse(gray, box);
+    if (!pit.ok || pit.rms_px > options.max_edge_rms_px) continue;
+    pit.centre = DarknessCentroid(gray, pit.ellipse);
+    pits.push_back(pit);
   }
   return pits;
 }

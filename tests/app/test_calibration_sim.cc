@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
+#include <tuple>
 
 #include "app/calibration/calibration_capture.h"
 #include "app/calibration/camera_wizard.h"
@@ -25,6 +27,7 @@
 #include "hardware/rig.h"
 #include "hardware/sim/sim_world.h"
 #include "tests/app/frame_scan_rms.h"
+#include "tests/app/noise_implied_rms.h"
 
 namespace colorscan::app {
 namespace {
@@ -170,6 +173,69 @@ TEST_F(CalibrationOnSim, ReportsResidualsUncertaintiesAndCoverage) {
   EXPECT_GT(camera_->coverage, 0.7);
   // The paper's linear method alone (no distortion) is already within a fraction of a pixel.
   EXPECT_LT(camera_->linear_rms_px, 0.5);
+}
+
+// What the sensor's noise does to the detected pit centres at the camera placements. Each
+// placement is pictured twice (consecutive pictures carry independent shot and read noise) and
+// its pits detected in both: per pit d = c1 - c2 cancels every deterministic error (a circle
+// centre's perspective bias, the detector's own bias, a misfit of the lens model), so one
+// detection's noise is RMS|d| / sqrt(2). Also each detection against the simulator's true
+// projection of the pit's centre (noise plus bias).
+struct PitCentreNoise {
+  double noise_rms_px = 0;  // one detection, RMS of the 2D error's length (the calibration's convention)
+  double truth_rms_px = 0;  // the detections against the true projections, same convention
+  std::size_t pairs = 0;    // pits found in both pictures, over all placements
+};
+
+using PitKey = std::tuple<int, int, int>;  // plane, row, column
+
+std::map<PitKey, Eigen::Vector2d> DetectPitCentres(hw::Rig& rig, const core::TwoPlaneTarget& target) {
+  const hw::Picture picture = CaptureTargetPicture(rig, std::chrono::milliseconds(2000));
+  const core::PitDetection detection = core::DetectTwoPlaneTarget(picture.image, picture.format, target);
+  EXPECT_TRUE(detection.accepted) << detection.reason;
+  std::map<PitKey, Eigen::Vector2d> centres;
+  for (const auto& pit : detection.pits) centres[{int(pit.plane), pit.row, pit.column}] = pit.pixel;
+  return centres;
+}
+
+PitCentreNoise MeasurePitCentreNoise(hw::Rig& rig, const core::TwoPlaneTarget& target,
+                                     const std::vector<hw::sim::TargetPlacement>& placements) {
+  double difference_sq = 0, truth_sq = 0;
+  PitCentreNoise noise;
+  for (const auto& placement : placements) {
+    rig.simulation->ShowTarget(placement);
+    const auto first = DetectPitCentres(rig, target), second = DetectPitCentres(rig, target);
+    const hw::sim::TargetRenderer& renderer = *rig.simulation->target_renderer();
+    for (const auto& [key, c1] : first) {
+      const auto c2 = second.find(key);
+      if (c2 == second.end()) continue;
+      const auto& [plane, row, column] = key;
+      const Eigen::Vector2d truth = renderer.TruePixel(target.PitCenter(core::TargetPlane(plane), row, column));
+      difference_sq += (c1 - c2->second).squaredNorm();
+      truth_sq += (c1 - truth).squaredNorm() + (c2->second - truth).squaredNorm();
+      ++noise.pairs;
+    }
+  }
+  rig.simulation->ShowTarget(std::nullopt);
+  const double pairs = double(std::max<std::size_t>(noise.pairs, 1));
+  noise.noise_rms_px = std::sqrt(difference_sq / pairs / 2);
+  noise.truth_rms_px = std::sqrt(truth_sq / pairs / 2);
+  return noise;
+}
+
+// Issue 3's floor: a calibration that models the rig fully leaves only the centres' noise,
+// noise * sqrt(1 - parameters / measurements); a bias it does not remove would show above it.
+TEST_F(CalibrationOnSim, ReprojectionRmsIsWithinTwentyPercentOfWhatThePitNoiseImplies) {
+  const auto placements = SimCameraViewPlacements(options_.target, truth().camera_from_world, options_.camera_views);
+  const PitCentreNoise noise = MeasurePitCentreNoise(*rig_, options_.target, placements);
+  ASSERT_EQ(noise.pairs, placements.size() * std::size_t(2 * options_.target.PitsPerPlane()));
+  std::size_t points = 0;
+  for (const auto& view : camera_->views) points += view.residuals_px.size();
+  const double implied_px = colorscan::testing::NoiseImpliedRmsPx(noise.noise_rms_px, camera_->views.size(), points);
+  std::cout << "pit centres: noise " << noise.noise_rms_px << " px (repeated pictures), against the truth "
+            << noise.truth_rms_px << " px; calibration RMS " << camera_->rms_px << " px, the noise implies "
+            << implied_px << " px (ratio " << camera_->rms_px / implied_px << ")\n";
+  EXPECT_NEAR(camera_->rms_px, implied_px, 0.2 * implied_px);
 }
 
 // The plane's offset from the truth at the target's middle, where the object will stand (mm),

@@ -23,6 +23,7 @@
 #include "core/common/errors.h"
 #include "hardware/sim/sim_planar_target.h"
 #include "hardware/sim/sim_rig_config.h"
+#include "tests/app/noise_implied_rms.h"
 
 namespace colorscan {
 namespace {
@@ -285,8 +286,7 @@ core::CameraCalibrationResult Calibrate(const SimRig& rig, const SimViews& sim) 
 void ExpectRmsAsTheNoiseImplies(const SimViews& sim, const core::CameraCalibrationResult& r) {
   std::size_t points = 0;
   for (const auto& v : sim.views) points += v.pixels.size();
-  const double parameters = 9 + 6 * double(sim.views.size());
-  const double implied_px = sim.detection_rms_px * std::sqrt(1 - parameters / (2.0 * double(points)));
+  const double implied_px = colorscan::testing::NoiseImpliedRmsPx(sim.detection_rms_px, sim.views.size(), points);
   EXPECT_NEAR(r.rms_px, implied_px, 0.2 * implied_px) << "detection RMS " << sim.detection_rms_px;
 }
 
