@@ -30,6 +30,17 @@ struct EdgeEllipse {
   cv::RotatedRect ellipse;  // through the edge points
 };
 
+// The signed distance of (x, y) from an ellipse, approximately (px, negative inside), measured
+// in the ellipse's own axes.
+double DistanceFromEllipsePx(const cv::RotatedRect& ellipse, double x, double y) {
+  const double a = ellipse.size.width / 2, b = ellipse.size.height / 2;
+  const double c = std::cos(ellipse.angle * M_PI / 180), s = std::sin(ellipse.angle * M_PI / 180);
+  x -= ellipse.center.x, y -= ellipse.center.y;
+  const double xe = c * x + s * y, ye = -s * x + c * y;
+  const double rho = std::sqrt(xe * xe / (a * a) + ye * ye / (b * b));
+  return (rho - 1) * std::sqrt(xe * xe + ye * ye) / std::max(rho, 1e-9);
+}
+
 // Sub-pixel edge points along rays from the blob's centre (where the profile crosses half way
 // between the pit's dark floor and the bright plate around it), then an ellipse through them:
 // the projected pit edge is an ellipse, its centre the pit's image (up to the small
@@ -64,18 +75,9 @@ EdgeEllipse FitEdgeEllipse(const cv::Mat& gray, const cv::RotatedRect& blob) {
   }
   if (edge.size() < kEdgeRays * 3 / 4) return result;
   const cv::RotatedRect ellipse = cv::fitEllipseDirect(edge);
-  // Distance of the edge points from the ellipse, in the ellipse's own axes.
-  const double a = ellipse.size.width / 2, b = ellipse.size.height / 2;
-  if (!(a > 0 && b > 0)) return result;
-  const double c = std::cos(ellipse.angle * M_PI / 180), s = std::sin(ellipse.angle * M_PI / 180);
+  if (!(ellipse.size.width > 0 && ellipse.size.height > 0)) return result;
   double sum = 0;
-  for (const auto& p : edge) {
-    const double x = p.x - ellipse.center.x, y = p.y - ellipse.center.y;
-    const double xe = c * x + s * y, ye = -s * x + c * y;
-    const double rho = std::sqrt(xe * xe / (a * a) + ye * ye / (b * b));
-    const double d = (rho - 1) * std::sqrt(xe * xe + ye * ye) / std::max(rho, 1e-9);
-    sum += d * d;
-  }
+  for (const auto& p : edge) sum += std::pow(DistanceFromEllipsePx(ellipse, p.x, p.y), 2);
   result.rms_px = std::sqrt(sum / edge.size());
   result.centre = {ellipse.center.x, ellipse.center.y};
   result.ellipse = ellipse;
@@ -88,45 +90,44 @@ EdgeEllipse FitEdgeEllipse(const cv::Mat& gray, const cv::RotatedRect& blob) {
 // diagonal, 0.71 px, plus the edge ellipse's error and any blur).
 constexpr double kEdgeBandPx = 2.0;
 
-// The centroid of the pit's darkness w = (plate - I) / (plate - floor), 1 inside the band,
-// measured across it, 0 outside. A pixel integrates its footprint, so the darkness it reads is
-// the dark share of its area: the centroid is the area's (the ellipse's centre), whatever the
-// edge's sub-pixel phase. The half-level crossings between pixel centres are not: on a sharp
-// edge they shift with that phase (0.015 px RMS per centre on the simulated rig).
-Eigen::Vector2d DarknessCentroid(const cv::Mat& gray, const cv::RotatedRect& ellipse) {
-  const double a = ellipse.size.width / 2, b = ellipse.size.height / 2;
-  const double c = std::cos(ellipse.angle * M_PI / 180), s = std::sin(ellipse.angle * M_PI / 180);
-  // Approximate signed distance of a pixel centre from the ellipse (px, inside negative).
-  const auto distance = [&](int u, int v) {
-    const double x = u - ellipse.center.x, y = v - ellipse.center.y;
-    const double xe = c * x + s * y, ye = -s * x + c * y;
-    const double rho = std::sqrt(xe * xe / (a * a) + ye * ye / (b * b));
-    return (rho - 1) * std::sqrt(xe * xe + ye * ye) / std::max(rho, 1e-9);
-  };
-  const int reach = int(std::ceil(std::max(a, b) + 3 * kEdgeBandPx));
-  const int u0 = std::max(0, int(ellipse.center.x) - reach), u1 = std::min(gray.cols - 1, int(ellipse.center.x) + reach);
-  const int v0 = std::max(0, int(ellipse.center.y) - reach), v1 = std::min(gray.rows - 1, int(ellipse.center.y) + reach);
-  double plate = 0, floor = 0;
-  int plate_n = 0, floor_n = 0;
-  for (int v = v0; v <= v1; ++v)
-    for (int u = u0; u <= u1; ++u) {
-      const double d = distance(u, v);
-      if (d > kEdgeBandPx + 0.5 && d < 3 * kEdgeBandPx) plate += gray.at<float>(v, u), ++plate_n;
-      if (d < -kEdgeBandPx - 0.5) floor += gray.at<float>(v, u), ++floor_n;
+// The median grey of the pixels whose distance from `ellipse` lies in [from_px, to_px).
+double MedianGrey(const cv::Mat& gray, const cv::Rect& window, const cv::RotatedRect& ellipse, double from_px,
+                  double to_px) {
+  std::vector<float> values;
+  for (int v = window.y; v < window.y + window.height; ++v)
+    for (int u = window.x; u < window.x + window.width; ++u) {
+      const double d = DistanceFromEllipsePx(ellipse, u, v);
+      if (d >= from_px && d < to_px) values.push_back(gray.at<float>(v, u));
     }
-  if (plate_n == 0 || floor_n == 0) return {ellipse.center.x, ellipse.center.y};
-  plate /= plate_n, floor /= floor_n;
-  if (plate - floor < 10) return {ellipse.center.x, ellipse.center.y};
+  if (values.empty()) return -1;
+  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+
+// The centroid of the pit's darkness w = (plate - I) / (plate - floor): 1 inside the band
+// around the edge ellipse, measured across it, 0 outside. A pixel integrates its footprint, so
+// the darkness it reads is the dark share of its area, and the centroid is the dark area's (the
+// ellipse's centre) whatever the edge's sub-pixel phase. The half-level crossings between pixel
+// centres are not: on a sharp edge they shift with that phase (0.015 px RMS per centre on the
+// simulated rig, docs/calibration.md). Falls back to the ellipse's centre where it cannot tell.
+Eigen::Vector2d DarknessCentroid(const cv::Mat& gray, const cv::RotatedRect& ellipse) {
+  const Eigen::Vector2d fallback(ellipse.center.x, ellipse.center.y);
+  const int reach = int(std::ceil(std::max(ellipse.size.width, ellipse.size.height) / 2 + 3 * kEdgeBandPx));
+  const cv::Rect window(int(ellipse.center.x) - reach, int(ellipse.center.y) - reach, 2 * reach + 1, 2 * reach + 1);
+  if ((window & cv::Rect(0, 0, gray.cols, gray.rows)) != window) return fallback;  // cut by the picture's border
+  const double plate = MedianGrey(gray, window, ellipse, kEdgeBandPx + 0.5, 3 * kEdgeBandPx);
+  const double floor = MedianGrey(gray, window, ellipse, -1e9, -kEdgeBandPx - 0.5);
+  if (plate < 0 || floor < 0 || plate - floor < 10) return fallback;
   Eigen::Vector2d moment = Eigen::Vector2d::Zero();
   double mass = 0;
-  for (int v = v0; v <= v1; ++v)
-    for (int u = u0; u <= u1; ++u) {
-      const double d = distance(u, v);
+  for (int v = window.y; v < window.y + window.height; ++v)
+    for (int u = window.x; u < window.x + window.width; ++u) {
+      const double d = DistanceFromEllipsePx(ellipse, u, v);
       if (d > kEdgeBandPx) continue;
       const double w = d < -kEdgeBandPx ? 1.0 : (plate - gray.at<float>(v, u)) / (plate - floor);
       moment += w * Eigen::Vector2d(u, v), mass += w;
     }
-  return mass > 0 ? Eigen::Vector2d(moment / mass) : Eigen::Vector2d(ellipse.center.x, ellipse.center.y);
+  return mass > 0 ? Eigen::Vector2d(moment / mass) : fallback;
 }
 
 std::vector<EdgeEllipse> FindPits(const cv::Mat& gray, const PitDetectionOptions& options) {

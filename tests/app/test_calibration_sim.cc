@@ -156,6 +156,7 @@ TEST_F(CalibrationOnSim, DistortionReprojectsWithinFiveHundredthsOfAPixelOverThe
       const Eigen::Vector2d difference = core::Distort(camera_->camera, ideal) - core::Distort(t, ideal);
       worst = std::max(worst, difference.norm() * t.fx_px);
     }
+  std::cout << "distortion vs the truth, worst over the whole image: " << worst << " px\n";
   EXPECT_LT(worst, 0.05);
 }
 
