@@ -16,6 +16,11 @@ inline constexpr bool kSanitizerBuild = true;
 inline constexpr bool kSanitizerBuild = false;
 #endif
 
+// How much longer a test waits for a device under a sanitizer (for a picture from the fake GigE
+// camera, say), and how much slower it lets a free-running camera send: the instrumented
+// receiver is that much slower. Waits only get longer; what is asserted does not change.
+inline constexpr int kSanitizerSlowdown = kSanitizerBuild ? 10 : 1;
+
 // `spec` (sim, sim:ideal, sim:pebble, ...) with sim:watchdog_ms=60000 under a sanitizer.
 inline std::string SimRigSpec(const std::string& spec) {
   return kSanitizerBuild ? spec + ":watchdog_ms=60000" : spec;

@@ -12,11 +12,15 @@
 #include "hardware/aravis/aravis_camera.h"
 #include "hardware/aravis/aravis_discovery.h"
 #include "tests/hardware/fake_camera_process.h"
+#include "tests/sanitizer_build.h"
 
 namespace colorscan::hw::aravis {
 namespace {
 
 using namespace std::chrono_literals;
+
+// A picture is due well within 2 s on loopback; longer under a sanitizer (tests/sanitizer_build.h).
+constexpr std::chrono::milliseconds kGrabTimeout = 2000ms * testing_support::kSanitizerSlowdown;
 using Clock = std::chrono::steady_clock;
 
 const char* const kSerial = "CSTEST01";
@@ -74,7 +78,7 @@ TEST_F(AravisCameraTest, OpensByAddressAndSetsFeatures) {
   camera.SetExposureUs(5000);
   EXPECT_DOUBLE_EQ(camera.ExposureUs(), 5000);
   EXPECT_THROW(camera.SetExposureUs(0), core::InputError);
-  const Picture p = camera.Grab(2000ms);
+  const Picture p = camera.Grab(kGrabTimeout);
   EXPECT_EQ(p.image.width, 640);
   EXPECT_EQ(p.image.height, 480);
 }
@@ -96,13 +100,13 @@ TEST_F(AravisCameraTest, RefusesAValueTheCameraDoesNotAllow) {
 TEST_F(AravisCameraTest, Streams100FramesWithoutGapsInTheKnownPattern) {
   AravisCameraOptions o = Mono(256, 256);
   o.trigger = "free-run";
-  o.frame_rate_hz = 50;
+  o.frame_rate_hz = 50.0 / testing_support::kSanitizerSlowdown;
   AravisCamera camera(o);
   std::uint64_t last_id = 0;
   int last_phase = -1;
   int wrong_pixels = 0;
   for (int i = 0; i < 100; ++i) {
-    const Picture p = camera.Grab(2000ms);
+    const Picture p = camera.Grab(kGrabTimeout);
     ASSERT_EQ(p.image.width, 256);
     ASSERT_EQ(p.image.height, 256);
     ASSERT_EQ(p.image.channels, 1);
@@ -130,7 +134,7 @@ TEST_F(AravisCameraTest, SoftwareTriggerDeliversOnePicturePerTrigger) {
   AravisCamera camera(Mono(256, 256));
   std::uint64_t last_id = 0;
   for (int i = 0; i < 20; ++i) {
-    const Picture p = camera.Grab(2000ms);
+    const Picture p = camera.Grab(kGrabTimeout);
     if (i > 0) {
       EXPECT_EQ(p.frame_id, last_id + 1);
     }
@@ -154,19 +158,19 @@ TEST_F(AravisCameraTest, ColorFormatsAreDemosaicedToRgb) {
   o.pixel_format = "BayerGR8";
   {
     AravisCamera camera(o);
-    const Picture p = camera.Grab(2000ms);
+    const Picture p = camera.Grab(kGrabTimeout);
     EXPECT_EQ(p.format, core::PixelFormat::kRgb8);
     EXPECT_EQ(p.image.channels, 3);
   }
   o.pixel_format = "BayerRG8";  // kept as a mosaic for the pipeline unless asked
   {
     AravisCamera camera(o);
-    EXPECT_EQ(camera.Grab(2000ms).format, core::PixelFormat::kBayerRG8);
+    EXPECT_EQ(camera.Grab(kGrabTimeout).format, core::PixelFormat::kBayerRG8);
   }
   o.demosaic_all = true;
   {
     AravisCamera camera(o);
-    EXPECT_EQ(camera.Grab(2000ms).format, core::PixelFormat::kRgb8);
+    EXPECT_EQ(camera.Grab(kGrabTimeout).format, core::PixelFormat::kRgb8);
   }
 }
 
@@ -174,9 +178,9 @@ TEST_F(AravisCameraTest, ColorFormatsAreDemosaicedToRgb) {
 TEST_F(AravisCameraTest, ZKillingTheCameraMidStreamIsReportedWithinTenSecondsAndItCanBeReopened) {
   AravisCameraOptions o = Mono(256, 256);
   o.trigger = "free-run";
-  o.frame_rate_hz = 50;
+  o.frame_rate_hz = 50.0 / testing_support::kSanitizerSlowdown;
   auto camera = std::make_unique<AravisCamera>(o);
-  for (int i = 0; i < 5; ++i) camera->Grab(2000ms);
+  for (int i = 0; i < 5; ++i) camera->Grab(kGrabTimeout);
   const auto killed = Clock::now();
   fake_->Kill();
   std::chrono::steady_clock::duration first_error{}, lost_after{};
@@ -209,7 +213,7 @@ TEST_F(AravisCameraTest, ZKillingTheCameraMidStreamIsReportedWithinTenSecondsAnd
   delete fake_;
   fake_ = new testing::FakeCameraProcess(COLORSCAN_FAKE_CAMERA, kSerial);
   AravisCamera again(Mono(256, 256));
-  const Picture p = again.Grab(2000ms);
+  const Picture p = again.Grab(kGrabTimeout);
   EXPECT_EQ(p.image.width, 256);
 }
 
