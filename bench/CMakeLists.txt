@@ -19,10 +19,14 @@ add_executable(colorscan-merge-eval merge_eval_main.cc)
 target_link_libraries(colorscan-merge-eval PRIVATE colorscan_app nlohmann_json::nlohmann_json)
 colorscan_warnings(colorscan-merge-eval)
 # colorscan-merge-pairs: pairwise ICP started from the true poses of a simulated project.
-add_executable(colorscan-merge-pairs merge_pairs_main.cc)
+add_executable(colorscan-merge-pairs merge_pairs_main.cc exact_truth.cc)
 target_link_libraries(colorscan-merge-pairs PRIVATE colorscan_app)
 colorscan_warnings(colorscan-merge-pairs)
 # colorscan-fusion-breakdown: a merged project's model error broken down (docs/merging.md, "Speckle").
 add_executable(colorscan-fusion-breakdown fusion_breakdown_main.cc)
 target_link_libraries(colorscan-fusion-breakdown PRIVATE colorscan_app nlohmann_json::nlohmann_json)
 colorscan_warnings(colorscan-fusion-breakdown)
+# colorscan-line-offsets: a simulated frame's laser lines against the exact surface, step by step (docs/merging.md).
+add_executable(colorscan-line-offsets line_offsets_main.cc)
+target_link_libraries(colorscan-line-offsets PRIVATE colorscan_hardware colorscan_core)
+colorscan_warnings(colorscan-line-offsets)

@@ -17,6 +17,7 @@
 
 #include "app/evaluation/ground_truth.h"
 #include "app/project/project.h"
+#include "bench/exact_truth.h"
 #include "core/io/ply.h"
 #include "core/registration/cloud_geometry.h"
 #include "core/registration/frame_registration.h"
@@ -113,6 +114,10 @@ void FramesAgainstTruth(const std::vector<core::PointCloud>& objects, const app:
                 core::TranslationAtMm(r.target_from_source, centre));
     PrintSlantBias(*source.ptrs.back(), *target.ptrs.back(), truth.calibration.camera_from_world.inverse().translation());
     PrintStepSpread(objects[f], *target.ptrs.back());
+    const bench::ExactFrameFigures e = bench::MeasureAgainstExactSurface(objects[f], truth, int(f));
+    std::printf("  against the exact surface: %zu points, mean %+.2f um, spread %.1f um; spread of the %d steps' means "
+                "%.2f um; best fit from the truth moves %.4f deg %.4f mm\n",
+                e.points, e.mean_um, e.spread_um, e.steps, e.step_spread_um, e.pull_deg, e.pull_mm);
   }
 }
 

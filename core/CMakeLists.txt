@@ -60,6 +60,7 @@ colorscan_library(colorscan_core
   io/obj_writer.cc
   io/pcd.cc
   io/ply.cc
+  laserline/laser_albedo.cc
   laserline/laser_exposure.cc
   io/ply_body.cc
   io/ply_header.cc

@@ -22,10 +22,37 @@ struct Fit {
   bool from_saturated = false;
 };
 
-std::optional<Fit> CenterOfGravity(const std::uint8_t* row, int stride, int peak, int half, float background) {
+// The sites of one row as the fits read them: as they are, or with the paint divided out
+// (rule 10, laser_albedo.h): black + (value - black) * albedo(peak) / albedo(site), the laser's
+// own profile scaled to the peak's height. Only the camera's black level is taken off before
+// dividing: the ambient light the closed filter lets through is reflected by the same paint,
+// so divided it becomes a flat background like the rest (the fits take it off as before).
+struct RowSites {
+  const std::uint8_t* row = nullptr;
+  int stride = 1;
+  const float* albedo = nullptr;  // per picture column of the row; null: no division
+  int spacing_px = 1;
+  float black = 0, peak_albedo = 0;
+
+  float operator[](int i) const {
+    const float value = float(row[std::size_t(i) * stride]);
+    if (!albedo) return value;
+    return black + (value - black) * (peak_albedo / albedo[std::size_t(i) * spacing_px]);
+  }
+  // Rule 10's condition on the sites [lo, hi] a fit reads: every albedo known and no site's
+  // value scaled up by more than LaserAlbedo::kMaxGain.
+  bool Divides(int lo, int hi) const {
+    for (int i = lo; i <= hi; ++i)
+      if (!(albedo[std::size_t(i) * spacing_px] * LaserAlbedo::kMaxGain >= peak_albedo)) return false;
+    return true;
+  }
+  RowSites Raw() const { return {row, stride}; }
+};
+
+std::optional<Fit> CenterOfGravity(const RowSites& row, int peak, int half, float background) {
   double sum = 0, moment = 0;
   for (int i = -half; i <= half; ++i) {
-    const double w = std::max(0.f, float(row[std::size_t(peak + i) * stride]) - background);
+    const double w = std::max(0.f, row[peak + i] - background);
     sum += w;
     moment += w * i;
   }
@@ -33,7 +60,7 @@ std::optional<Fit> CenterOfGravity(const std::uint8_t* row, int stride, int peak
   const double center = moment / sum;
   double second = 0;
   for (int i = -half; i <= half; ++i) {
-    const double w = std::max(0.f, float(row[std::size_t(peak + i) * stride]) - background);
+    const double w = std::max(0.f, row[peak + i] - background);
     second += w * (i - center) * (i - center);
   }
   return Fit{center, std::sqrt(second / sum)};
@@ -42,10 +69,10 @@ std::optional<Fit> CenterOfGravity(const std::uint8_t* row, int stride, int peak
 // The log-parabola ("Gaussian") peak fit: ln of a Gaussian is a parabola, so the vertex of the
 // parabola through (−1, ln a), (0, ln b), (1, ln c) is the exact centre of a sampled Gaussian,
 // whatever its phase against the sites, and its curvature gives the width.
-std::optional<Fit> GaussianFit(const std::uint8_t* row, int stride, int peak, float background) {
-  const float a = float(row[std::size_t(peak - 1) * stride]) - background;
-  const float b = float(row[std::size_t(peak) * stride]) - background;
-  const float c = float(row[std::size_t(peak + 1) * stride]) - background;
+std::optional<Fit> GaussianFit(const RowSites& row, int peak, float background) {
+  const float a = row[peak - 1] - background;
+  const float b = row[peak] - background;
+  const float c = row[peak + 1] - background;
   if (a <= 0 || c <= 0 || b <= 0) return std::nullopt;
   const double la = std::log(a), lb = std::log(b), lc = std::log(c);
   const double curvature = la - 2 * lb + lc;  // -1 / sigma^2
@@ -54,13 +81,13 @@ std::optional<Fit> GaussianFit(const std::uint8_t* row, int stride, int peak, fl
 }
 
 // Rule 7's wide line: the centre of gravity over +-3 sigma, with the background just outside.
-std::optional<Fit> WideCenterOfGravity(const std::uint8_t* row, int stride, int peak, int begin, int end, int half,
-                                       double sigma_sites) {
+// Its wider window is divided by the albedo only where rule 10 holds for all of it.
+std::optional<Fit> WideCenterOfGravity(const RowSites& sites, int peak, int begin, int end, int half, double sigma_sites) {
   const int wide = std::max(half, int(std::ceil(3 * sigma_sites)));
   if (peak - wide - 1 < begin || peak + wide + 1 >= end) return std::nullopt;
-  const float background =
-      0.5f * (float(row[std::size_t(peak - wide - 1) * stride]) + float(row[std::size_t(peak + wide + 1) * stride]));
-  return CenterOfGravity(row, stride, peak, wide, background);
+  const RowSites row = sites.albedo && !sites.Divides(peak - wide - 1, peak + wide + 1) ? sites.Raw() : sites;
+  const float background = 0.5f * (row[peak - wide - 1] + row[peak + wide + 1]);
+  return CenterOfGravity(row, peak, wide, background);
 }
 
 // Rules 2-6 (peak, background, height, second peak, saturation) of one row, which every
@@ -91,18 +118,34 @@ std::optional<RowPeak> FindRowPeak(const std::uint8_t* row, int stride, int begi
   return RowPeak{peak, background, height, saturated, top_clipped};
 }
 
-// The per-row methods' fit of rule 6 and 7.
-std::optional<Fit> FitRow(const std::uint8_t* row, int stride, const RowPeak& p, int begin, int end,
-                          const LaserLineOptions& options, int half) {
-  if (options.method != LineMethod::kGaussianFit || p.top_clipped)
-    return CenterOfGravity(row, stride, p.peak, half, p.background);
-  std::optional<Fit> fit = GaussianFit(row, stride, p.peak, p.background);
+// The per-row methods' fit of rule 6 and 7, with rule 4's background taken from the sites as
+// the fit reads them.
+std::optional<Fit> FitRow(const RowSites& row, const RowPeak& p, int begin, int end, const LaserLineOptions& options,
+                          int half) {
+  const float background = 0.5f * (row[p.peak - half - 1] + row[p.peak + half + 1]);
+  if (options.method != LineMethod::kGaussianFit || p.top_clipped) return CenterOfGravity(row, p.peak, half, background);
+  std::optional<Fit> fit = GaussianFit(row, p.peak, background);
   if (fit && fit->sigma_sites > options.gaussian_max_width_sites)
-    fit = WideCenterOfGravity(row, stride, p.peak, begin, end, half, fit->sigma_sites);
+    fit = WideCenterOfGravity(row, p.peak, begin, end, half, fit->sigma_sites);
   return fit;
 }
 
-std::optional<LineSample> FindInRow(const SiteGrid& grid, int v, const LaserLineOptions& options, int half) {
+// Rule 10: the row's sites with the paint divided out when it holds for the window and its two
+// background sites, else as they are. The black level taken off is the camera's, or the
+// background when that is lower (a picture whose dark picture was subtracted has none).
+RowSites SitesForFit(const std::uint8_t* row, const SiteGrid& grid, const LaserAlbedo& albedo, int v, const RowPeak& p,
+                     int half) {
+  const int spacing = grid.layout.spacing_px;
+  const RowSites raw{row, grid.layout.stride_bytes};
+  const float* albedo_row = albedo.empty() ? nullptr : albedo.Row(v);
+  if (!albedo_row || !(albedo_row[std::size_t(p.peak) * spacing] > 0)) return raw;
+  const RowSites divided{row, grid.layout.stride_bytes, albedo_row, spacing, std::min(p.background, albedo.black_dn()),
+                         albedo_row[std::size_t(p.peak) * spacing]};
+  return divided.Divides(p.peak - half - 1, p.peak + half + 1) ? divided : raw;
+}
+
+std::optional<LineSample> FindInRow(const SiteGrid& grid, const LaserAlbedo& albedo, int v,
+                                    const LaserLineOptions& options, int half) {
   const int stride = grid.layout.stride_bytes, begin = grid.sites.begin, end = grid.sites.end;
   const std::uint8_t* row = grid.picture->row(v);
   const std::optional<RowPeak> p = FindRowPeak(row, stride, begin, end, options, half);
@@ -112,7 +155,7 @@ std::optional<LineSample> FindInRow(const SiteGrid& grid, int v, const LaserLine
     if (const auto ridge = StegerRidge(grid, v / grid.row_step, p->peak, p->background, options.steger_sigma_sites))
       fit = Fit{ridge->offset_sites, ridge->sigma_sites};
   } else {
-    fit = FitRow(row, stride, *p, begin, end, options, half);
+    fit = FitRow(SitesForFit(row, grid, albedo, v, *p, half), *p, begin, end, options, half);
   }
   if (!fit || fit->sigma_sites < options.min_width_sites) return std::nullopt;
   const double width_px = fit->sigma_sites * grid.layout.spacing_px;
@@ -178,13 +221,22 @@ static Image8 Transposed(const Image8& picture) {
 }
 
 std::vector<LineSample> ExtractLaserLine(const Image8& picture, PixelFormat format, const LaserLineOptions& options) {
+  return ExtractLaserLine(picture, LaserAlbedo(), format, options);
+}
+
+std::vector<LineSample> ExtractLaserLine(const Image8& picture, const LaserAlbedo& albedo, PixelFormat format,
+                                         const LaserLineOptions& options) {
   if (const std::string problem = options.Validate(); !problem.empty())
     throw InputError("laser line options: " + problem);
+  if (!albedo.empty() && (albedo.width() != picture.width || albedo.height() != picture.height))
+    throw InputError("the color picture's reflectance (" + std::to_string(albedo.width()) + "x" +
+                     std::to_string(albedo.height()) + ") does not match the laser picture (" +
+                     std::to_string(picture.width) + "x" + std::to_string(picture.height) + ")");
   if (options.orientation == LineOrientation::kHorizontal) {
     LaserLineOptions turned = options;
     turned.orientation = LineOrientation::kVertical;
     turned.roi = {options.roi.v0_px, options.roi.u0_px, options.roi.height_px, options.roi.width_px};
-    return ExtractLaserLine(Transposed(picture), format, turned);
+    return ExtractLaserLine(Transposed(picture), albedo.empty() ? albedo : albedo.Transposed(), format, turned);
   }
   const SiteLayout layout = LayoutOf(picture, format);
   const RowRange rows = RowsOf(picture, options.roi);
@@ -197,7 +249,7 @@ std::vector<LineSample> ExtractLaserLine(const Image8& picture, PixelFormat form
   std::vector<std::optional<LineSample>> found(picture.height);
   for (int v = rows.begin; v < rows.end; ++v) {
     if (layout.bayer && v % 2) continue;  // no red sites: from its neighbours below
-    found[v] = FindInRow(grid, v, options, half);
+    found[v] = FindInRow(grid, albedo, v, options, half);
   }
   SmoothAlongLine(found, rows, row_step, options);
   return CollectRows(found, rows, layout, options);

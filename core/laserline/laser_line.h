@@ -48,12 +48,20 @@
 //      (line_smoothing.h); each side stops where a centre jumps by more than max_row_jump_px
 //      from the one before (never across a depth jump), rows not found are skipped, and with
 //      fewer than 4 site rows the row keeps its own centre. Speckle's row-to-row scatter is
-//      averaged; done before rule 1 fills in the odd rows.
+//      averaged; done before rule 1 fills in the odd rows;
+//  10. with the frame's color picture (laser_albedo.h): the fits of rules 6 and 7 read every
+//      site as background + (value - background) * albedo(peak) / albedo(site), the laser's
+//      own profile with the paint taken out, so a paint border across the line does not pull
+//      its centre toward the brighter side; only when the albedo of every site of the window
+//      and of its two background sites is known (else the row is fitted as it is). The peak,
+//      height, second-peak and saturation rules read the picture as it is, and kSteger does
+//      not divide (its 2D smoothing reads far beyond the window).
 
 #include <string>
 #include <vector>
 
 #include "core/image/image.h"
+#include "core/laserline/laser_albedo.h"
 
 namespace colorscan::core {
 
@@ -138,6 +146,12 @@ struct LineSample {
 // invalid options or a picture whose format does not fit (Bayer pictures need even sizes, the
 // region of interest must lie inside the picture).
 std::vector<LineSample> ExtractLaserLine(const Image8& picture, PixelFormat format, const LaserLineOptions& options = {});
+
+// The same with rule 10: `albedo` is the frame's color picture's reflectance at the laser
+// sites (laser_albedo.h; empty: none), the size of the picture. Throws InputError when the
+// sizes differ.
+std::vector<LineSample> ExtractLaserLine(const Image8& picture, const LaserAlbedo& albedo, PixelFormat format,
+                                         const LaserLineOptions& options = {});
 
 // The same after ambient subtraction: `laser_off` is a picture of the same scene and exposure
 // with the laser off (same size and format); it is subtracted site by site (clamped at 0), so

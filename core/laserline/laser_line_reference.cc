@@ -18,24 +18,44 @@ std::vector<double> SitesOfRow(const Image8& picture, int v, const SiteLayout& l
   return values;
 }
 
-std::optional<LineSample> ReferenceRow(const std::vector<double>& x, int first_site, const SiteLayout& layout,
-                                       const LaserLineOptions& options, int half) {
-  const int n = int(x.size());
-  const int peak = int(std::max_element(x.begin(), x.end()) - x.begin());
-  if (peak - half - 1 < 0 || peak + half + 1 >= n) return std::nullopt;
-  const double background = 0.5 * (x[peak - half - 1] + x[peak + half + 1]);
-  const double height = x[peak] - background;
-  if (height < options.min_peak_dn) return std::nullopt;
-  double second = 0;
-  for (int i = 0; i < n; ++i)
-    if (std::abs(i - peak) > half + 1) second = std::max(second, x[i]);
-  if (second - background > options.max_second_peak_ratio * height) return std::nullopt;
-  int saturated = 0;
-  for (int i = peak - half; i <= peak + half; ++i) saturated += x[i] >= options.saturation_dn;
-  if (saturated > options.max_saturated_samples) return std::nullopt;
+// The albedo of a row's sites (laser_albedo.h; empty: none) and the black level to take off.
+struct RowAlbedo {
+  std::vector<double> values;  // per site, 0 unknown
+  double black_dn = 0;
+};
 
+// Rule 10: the sites with the paint divided out when every site of [lo, hi] has a known albedo
+// at least 1 / kMaxGain of the peak's, else as they are.
+std::vector<double> DividedByAlbedo(const std::vector<double>& x, const RowAlbedo& albedo, int peak, double black,
+                                    int lo, int hi) {
+  const std::vector<double>& a = albedo.values;
+  if (a.empty() || !(a[peak] > 0)) return x;
+  for (int i = lo; i <= hi; ++i)
+    if (!(a[i] * LaserAlbedo::kMaxGain >= a[peak])) return x;
+  std::vector<double> y = x;
+  for (int i = lo; i <= hi; ++i) y[i] = black + (x[i] - black) * a[peak] / a[i];
+  return y;
+}
+
+// What rules 2-6 found in a row.
+struct ReferencePeak {
+  int peak = 0;
+  double background = 0, height = 0;
+  int saturated = 0;
+  bool clipped = false;
+};
+
+// Rules 6-8 and 10 on the row's sites `raw`.
+std::optional<LineSample> FitReferenceRow(const std::vector<double>& raw, const RowAlbedo& albedo, const ReferencePeak& p,
+                                          int first_site, const SiteLayout& layout, const LaserLineOptions& options,
+                                          int half) {
+  const int n = int(raw.size()), peak = p.peak;
+  const double black = std::min(p.background, albedo.black_dn);
+  std::vector<double> x = DividedByAlbedo(raw, albedo, peak, black, peak - half - 1, peak + half + 1);
+  const double background = 0.5 * (x[peak - half - 1] + x[peak + half + 1]), height = p.height;
+  const int saturated = p.saturated;
+  const bool clipped = p.clipped;
   double offset = 0, sigma = 0;
-  const bool clipped = std::max({x[peak - 1], x[peak], x[peak + 1]}) >= options.saturation_dn;
   if (options.method == LineMethod::kGaussianFit && !clipped) {
     const double a = x[peak - 1] - background, b = x[peak] - background, c = x[peak + 1] - background;
     if (a <= 0 || b <= 0 || c <= 0) return std::nullopt;
@@ -50,6 +70,7 @@ std::optional<LineSample> ReferenceRow(const std::vector<double>& x, int first_s
     if (options.method == LineMethod::kGaussianFit && !clipped) {  // rule 7's wide line
       w_half = std::max(half, int(std::ceil(3 * sigma)));
       if (peak - w_half - 1 < 0 || peak + w_half + 1 >= n) return std::nullopt;
+      x = DividedByAlbedo(raw, albedo, peak, black, peak - w_half - 1, peak + w_half + 1);
       w_background = 0.5 * (x[peak - w_half - 1] + x[peak + w_half + 1]);
     }
     double sum = 0, moment = 0, second_moment = 0;
@@ -77,14 +98,49 @@ std::optional<LineSample> ReferenceRow(const std::vector<double>& x, int first_s
   return s;
 }
 
+std::optional<LineSample> ReferenceRow(const std::vector<double>& x, const RowAlbedo& albedo, int first_site,
+                                       const SiteLayout& layout, const LaserLineOptions& options, int half) {
+  const int n = int(x.size());
+  const int peak = int(std::max_element(x.begin(), x.end()) - x.begin());
+  if (peak - half - 1 < 0 || peak + half + 1 >= n) return std::nullopt;
+  const double background = 0.5 * (x[peak - half - 1] + x[peak + half + 1]);
+  const double height = x[peak] - background;
+  if (height < options.min_peak_dn) return std::nullopt;
+  double second = 0;
+  for (int i = 0; i < n; ++i)
+    if (std::abs(i - peak) > half + 1) second = std::max(second, x[i]);
+  if (second - background > options.max_second_peak_ratio * height) return std::nullopt;
+  int saturated = 0;
+  for (int i = peak - half; i <= peak + half; ++i) saturated += x[i] >= options.saturation_dn;
+  if (saturated > options.max_saturated_samples) return std::nullopt;
+
+  const bool clipped = std::max({x[peak - 1], x[peak], x[peak + 1]}) >= options.saturation_dn;
+  return FitReferenceRow(x, albedo, {peak, background, height, saturated, clipped}, first_site, layout, options, half);
+}
+
+RowAlbedo AlbedoOfRow(const LaserAlbedo& albedo, int v, const SiteLayout& layout, const SiteRange& sites) {
+  RowAlbedo row;
+  if (albedo.empty()) return row;
+  row.black_dn = albedo.black_dn();
+  for (int i = sites.begin; i < sites.end; ++i) row.values.push_back(albedo.Row(v)[std::size_t(i) * layout.spacing_px]);
+  return row;
+}
+
 }  // namespace
 
 std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, PixelFormat format,
+                                                  const LaserLineOptions& options) {
+  return ExtractLaserLineReference(picture, LaserAlbedo(), format, options);
+}
+
+std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, const LaserAlbedo& albedo, PixelFormat format,
                                                   const LaserLineOptions& options) {
   if (const std::string problem = options.Validate(); !problem.empty())
     throw InputError("laser line options: " + problem);
   if (options.method == LineMethod::kSteger)  // steger_ridge.cc is plain code itself
     throw InputError("the reference implementation covers the gaussian and cog methods, not steger");
+  if (!albedo.empty() && (albedo.width() != picture.width || albedo.height() != picture.height))
+    throw InputError("the color picture's reflectance does not match the laser picture's size");
   if (options.orientation == LineOrientation::kHorizontal) {  // search the columns as rows
     Image8 turned(picture.height, picture.width, picture.channels);
     for (int v = 0; v < picture.height; ++v)
@@ -93,7 +149,7 @@ std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, PixelFo
     LaserLineOptions vertical = options;
     vertical.orientation = LineOrientation::kVertical;
     vertical.roi = {options.roi.v0_px, options.roi.u0_px, options.roi.height_px, options.roi.width_px};
-    return ExtractLaserLineReference(turned, format, vertical);
+    return ExtractLaserLineReference(turned, albedo.empty() ? albedo : albedo.Transposed(), format, vertical);
   }
   const SiteLayout layout = LayoutOf(picture, format);
   const RowRange rows = RowsOf(picture, options.roi);
@@ -102,7 +158,8 @@ std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, PixelFo
   std::vector<std::optional<LineSample>> found(picture.height);
   for (int v = rows.begin; v < rows.end; ++v)
     if (!(layout.bayer && v % 2))
-      found[v] = ReferenceRow(SitesOfRow(picture, v, layout, sites), sites.begin, layout, options, half);
+      found[v] = ReferenceRow(SitesOfRow(picture, v, layout, sites), AlbedoOfRow(albedo, v, layout, sites), sites.begin,
+                              layout, options, half);
   SmoothAlongLine(found, rows, layout.bayer ? 2 : 1, options);
   return CollectRows(found, rows, layout, options);
 }

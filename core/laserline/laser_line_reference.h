@@ -13,5 +13,8 @@ namespace colorscan::core {
 
 std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, PixelFormat format,
                                                   const LaserLineOptions& options = {});
+// With rule 10's albedo (laser_albedo.h), the size of the picture.
+std::vector<LineSample> ExtractLaserLineReference(const Image8& picture, const LaserAlbedo& albedo, PixelFormat format,
+                                                  const LaserLineOptions& options = {});
 
 }  // namespace colorscan::core

@@ -22,7 +22,15 @@ FramePipeline::FramePipeline(const Calibration& calibration, int first_step, int
 }
 
 void FramePipeline::SetColorPicture(const Image8& picture, PixelFormat format) {
-  color_ = std::make_unique<ColorPicture>(ToRgb(picture, format), calibration_.color);
+  Image8 rgb = ToRgb(picture, format);
+  // The same picture's corrected red takes the paint out of the laser lines' profiles
+  // (laser_line.h, rule 10); the laser pictures see it shifted by the closed filter's glass. A
+  // picture of another size than the laser pictures' (CheckPicture) gives none.
+  const bool same_size = picture.width == calibration_.camera.width_px && picture.height == calibration_.camera.height_px;
+  albedo_ = same_size ? LaserAlbedo(rgb, format, calibration_.color, calibration_.filter_shift_px.x(),
+                                    calibration_.filter_shift_px.y())
+                      : LaserAlbedo();
+  color_ = std::make_unique<ColorPicture>(std::move(rgb), calibration_.color);
 }
 
 void FramePipeline::CheckPicture(const Image8& picture) const {
@@ -35,7 +43,7 @@ void FramePipeline::CheckPicture(const Image8& picture) const {
 std::size_t FramePipeline::AddLaserPicture(int step, const Image8& picture, PixelFormat format) {
   if (!frame_.Contains(step, 0)) return 0;
   CheckPicture(picture);
-  return AddSamples(step, ExtractLaserLine(picture, format, options_.line));
+  return AddSamples(step, ExtractLaserLine(picture, albedo_, format, options_.line));
 }
 
 std::size_t FramePipeline::AddLaserPictures(int step, const std::vector<Image8>& pictures,
@@ -47,7 +55,7 @@ std::size_t FramePipeline::AddLaserPictures(int step, const std::vector<Image8>&
   std::vector<std::vector<LineSample>> lines;
   for (const Image8& picture : pictures) {
     CheckPicture(picture);
-    lines.push_back(ExtractLaserLine(picture, format, options_.line));
+    lines.push_back(ExtractLaserLine(picture, albedo_, format, options_.line));
   }
   return AddSamples(step, MergeExposures(lines, exposures_us));
 }

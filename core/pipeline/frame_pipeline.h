@@ -27,7 +27,8 @@ class FramePipeline {
  public:
   FramePipeline(const Calibration& calibration, int first_step, int step_count, FramePipelineOptions options = {});
 
-  // The color picture (laser off, filter open) of this frame.
+  // The color picture (laser off, filter open) of this frame: it colors the points, and its
+  // red sites take the paint out of the laser lines (laser_albedo.h), so set it first.
   void SetColorPicture(const Image8& picture, PixelFormat format);
   // One laser picture of `step`: extract, triangulate (Eq. (3)), color (Table 1). Returns the
   // number of points it added.
@@ -51,6 +52,7 @@ class FramePipeline {
   OrganizedFrame frame_;
   LineTriangulator triangulator_;
   std::unique_ptr<ColorPicture> color_;
+  LaserAlbedo albedo_;  // from the color picture; empty until it is set
 };
 
 }  // namespace colorscan::core

@@ -11,6 +11,7 @@ colorscan_test(test_core
     test_laser_exposure.cc
     test_laser_line.cc
     test_laser_line_reference.cc
+    test_laser_albedo.cc
     test_laser_line_smoothing.cc
     test_line_triangulator.cc
     test_mesh_distance.cc

@@ -37,3 +37,6 @@ colorscan_test(test_device_faults SOURCES test_sim_faults.cc test_gpio_faults.cc
 
 # The laser watchdog on its own: trips, is seen tripped before the laser goes off, stays tripped.
 colorscan_test(test_laser_watchdog SOURCES test_laser_watchdog.cc LIBS colorscan_hardware colorscan_core LABELS hardware)
+
+# The line extractor's albedo division (rule 10) on a painted plate on sim:ideal (known plane).
+colorscan_test(test_line_albedo SOURCES test_line_albedo.cc LIBS colorscan_hardware colorscan_core LABELS hardware)
