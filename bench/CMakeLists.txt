@@ -30,3 +30,7 @@ colorscan_warnings(colorscan-fusion-breakdown)
 add_executable(colorscan-line-offsets line_offsets_main.cc)
 target_link_libraries(colorscan-line-offsets PRIVATE colorscan_hardware colorscan_core)
 colorscan_warnings(colorscan-line-offsets)
+# colorscan-frame-accuracy: each frame of a simulated project against its true surface (docs/accuracy.md).
+add_executable(colorscan-frame-accuracy frame_accuracy_main.cc)
+target_link_libraries(colorscan-frame-accuracy PRIVATE colorscan_app)
+colorscan_warnings(colorscan-frame-accuracy)

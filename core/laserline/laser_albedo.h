@@ -52,9 +52,9 @@ class LaserAlbedo {
   // A darker color site is mostly noise and quantization (8 DN is about 4 % of white).
   static constexpr float kMinDn = 8.0f;
   // Rule 10 divides a row only when no site it reads is more than this much darker than the
-  // peak's: dividing scales a dark site's noise and rounding up by the same factor, and a wide
-  // line's window reaching into a near-black stripe would be ruled by its tails (measured on
-  // the pebble's dark meridian, docs/merging.md). The pebble's stone against its blue spot is 6.7.
+  // peak's: dividing scales a dark site's noise and rounding up by the same factor, so a wide
+  // line's window reaching into near-black paint would be ruled by its tails. The pebble's
+  // stone against its blue spot is 6.7.
   static constexpr float kMaxGain = 8.0f;
 
  private:

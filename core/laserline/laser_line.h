@@ -50,12 +50,15 @@
 //      fewer than 4 site rows the row keeps its own centre. Speckle's row-to-row scatter is
 //      averaged; done before rule 1 fills in the odd rows;
 //  10. with the frame's color picture (laser_albedo.h): the fits of rules 6 and 7 read every
-//      site as background + (value - background) * albedo(peak) / albedo(site), the laser's
-//      own profile with the paint taken out, so a paint border across the line does not pull
-//      its centre toward the brighter side; only when the albedo of every site of the window
-//      and of its two background sites is known (else the row is fitted as it is). The peak,
-//      height, second-peak and saturation rules read the picture as it is, and kSteger does
-//      not divide (its 2D smoothing reads far beyond the window).
+//      site as black + (value - black) * albedo(peak) / albedo(site), the laser's own profile
+//      with the paint taken out, so a paint border across the line does not pull its centre
+//      toward the brighter side (black: the camera's black level, or the background when that
+//      is lower; the ambient light through the filter is reflected by the paint too, so divided
+//      it is a flat background the fits take off). Only when every site a fit reads (the window
+//      and its two background sites; a wide line's whole +-3 sigma) has a known albedo and none
+//      is scaled up more than LaserAlbedo::kMaxGain times; else the row is fitted as it is. The
+//      peak, height, second-peak and saturation rules read the picture as it is, and kSteger
+//      does not divide (its 2D smoothing reads far beyond the window).
 
 #include <string>
 #include <vector>
