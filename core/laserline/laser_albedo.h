@@ -6,9 +6,9 @@
 // Why: across the line, a laser picture's site sees the laser's Gaussian profile times the
 // surface's red reflectance. Where the paint changes across the line, the product's peak moves
 // toward the brighter side: a reflectance exp(g x) (g its relative change per pixel) times a
-// Gaussian of standard deviation s px is a Gaussian centred s^2 g px off. On the simulated
-// pebble's painted spots and stripe that is up to a few hundredths of a pixel, a few
-// micrometres on the surface, for whole laser lines that run along a border (docs/merging.md,
+// Gaussian of standard deviation s px is a Gaussian centred s^2 g px off. A laser line that runs
+// along a paint border moves as a whole: 75 um off the surface on test_line_albedo.cc's plate,
+// and the simulated pebble's frames carried 2-7 um of such offsets per line (docs/merging.md,
 // "Line-wise offsets"). The color picture (laser off, filter open, the same view) shows the
 // same reflectance times the lamp's light, which changes slowly over the few pixels of a line's
 // window, so dividing the laser sites by it leaves the laser's own profile (times the slowly
