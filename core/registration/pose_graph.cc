@@ -1,5 +1,6 @@
 #include "core/registration/pose_graph.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <queue>
@@ -79,14 +80,22 @@ bool Step(std::vector<Eigen::Isometry3d>* x, const std::vector<PoseGraphEdge>& e
 double RotationAngleDeg(const Eigen::Isometry3d& t) { return Eigen::AngleAxisd(t.linear()).angle() * 180 / M_PI; }
 double TranslationAtMm(const Eigen::Isometry3d& t, const Eigen::Vector3d& p) { return (t * p - p).norm(); }
 
-std::vector<Eigen::Isometry3d> SpanningTreePoses(int frames, const std::vector<PoseGraphEdge>& edges,
-                                                 const std::vector<double>& weights, int anchor,
-                                                 std::vector<bool>* connected) {
-  std::vector<Eigen::Isometry3d> pose(frames, Eigen::Isometry3d::Identity());
-  connected->assign(frames, false);
-  if (anchor < 0 || anchor >= frames) return pose;
-  (*connected)[anchor] = true;
-  // Prim's algorithm on the heaviest edges: the most reliable pairs carry the first guess.
+namespace {
+
+// The maximum spanning tree of the kept edges from the anchor (Prim's algorithm on the
+// heaviest edges: the most reliable pairs carry the first guess), with its poses.
+struct SpanningTree {
+  std::vector<Eigen::Isometry3d> pose;
+  std::vector<bool> connected;
+  std::vector<int> parent_edge;  // the tree edge towards the anchor, -1 at the anchor and unconnected frames
+  std::vector<int> depth;        // tree edges to the anchor
+};
+
+SpanningTree GrowTree(int frames, const std::vector<PoseGraphEdge>& edges, const std::vector<double>& weights, int anchor) {
+  SpanningTree tree{std::vector<Eigen::Isometry3d>(frames, Eigen::Isometry3d::Identity()), std::vector<bool>(frames, false),
+                    std::vector<int>(frames, -1), std::vector<int>(frames, 0)};
+  if (anchor < 0 || anchor >= frames) return tree;
+  tree.connected[anchor] = true;
   using Item = std::pair<double, int>;  // weight, edge
   std::priority_queue<Item> queue;
   auto push_edges_of = [&](int frame) {
@@ -95,20 +104,69 @@ std::vector<Eigen::Isometry3d> SpanningTreePoses(int frames, const std::vector<P
   };
   push_edges_of(anchor);
   while (!queue.empty()) {
-    const PoseGraphEdge& e = edges[queue.top().second];
+    const int index = queue.top().second;
+    const PoseGraphEdge& e = edges[index];
     queue.pop();
-    if ((*connected)[e.i] == (*connected)[e.j]) continue;
-    if ((*connected)[e.i]) {
-      pose[e.j] = pose[e.i] * e.i_from_j;
-      (*connected)[e.j] = true;
-      push_edges_of(e.j);
-    } else {
-      pose[e.i] = pose[e.j] * e.i_from_j.inverse();
-      (*connected)[e.i] = true;
-      push_edges_of(e.i);
-    }
+    if (tree.connected[e.i] == tree.connected[e.j]) continue;
+    const bool from_i = tree.connected[e.i];
+    const int from = from_i ? e.i : e.j, to = from_i ? e.j : e.i;
+    tree.pose[to] = from_i ? tree.pose[e.i] * e.i_from_j : tree.pose[e.j] * e.i_from_j.inverse();
+    tree.connected[to] = true;
+    tree.parent_edge[to] = index;
+    tree.depth[to] = tree.depth[from] + 1;
+    push_edges_of(to);
   }
-  return pose;
+  return tree;
+}
+
+// The tree edges on the path between frames a and b (both connected).
+std::vector<int> TreePath(const SpanningTree& tree, const std::vector<PoseGraphEdge>& edges, int a, int b) {
+  std::vector<int> path;
+  auto climb = [&](int* frame) {
+    const PoseGraphEdge& e = edges[tree.parent_edge[*frame]];
+    path.push_back(tree.parent_edge[*frame]);
+    *frame = e.i == *frame ? e.j : e.i;
+  };
+  while (a != b) climb(tree.depth[a] >= tree.depth[b] ? &a : &b);
+  return path;
+}
+
+}  // namespace
+
+std::vector<Eigen::Isometry3d> SpanningTreePoses(int frames, const std::vector<PoseGraphEdge>& edges,
+                                                 const std::vector<double>& weights, int anchor,
+                                                 std::vector<bool>* connected) {
+  SpanningTree tree = GrowTree(frames, edges, weights, anchor);
+  *connected = tree.connected;
+  return tree.pose;
+}
+
+int ResolveGrossConflicts(int frames, std::vector<PoseGraphEdge>* edges, const PoseGraphOptions& o) {
+  int ambiguous = 0;
+  for (;;) {
+    std::vector<double> weights;
+    for (const auto& e : *edges) weights.push_back(e.weight);
+    const SpanningTree tree = GrowTree(frames, *edges, weights, o.anchor);
+    int worst = -1;
+    double worst_deg = 0;
+    for (std::size_t k = 0; k < edges->size(); ++k) {
+      const PoseGraphEdge& e = (*edges)[k];
+      if (!e.kept || !tree.connected[e.i] || !tree.connected[e.j] || tree.parent_edge[e.i] == int(k) ||
+          tree.parent_edge[e.j] == int(k))
+        continue;
+      const Eigen::Isometry3d miss = tree.pose[e.i].inverse() * tree.pose[e.j] * e.i_from_j.inverse();
+      const double deg = RotationAngleDeg(miss);
+      const bool gross = deg > o.gross_conflict_deg || TranslationAtMm(miss, o.centre_mm) > o.gross_conflict_mm;
+      if (gross && (worst < 0 || deg > worst_deg)) worst = int(k), worst_deg = deg;
+    }
+    if (worst < 0) return ambiguous;
+    PoseGraphEdge& rival = (*edges)[worst];
+    rival.kept = false;
+    int tied = 0;
+    for (const int p : TreePath(tree, *edges, rival.i, rival.j))
+      if ((*edges)[p].weight - rival.weight < o.conflict_weight_margin) (*edges)[p].kept = false, ++tied;
+    if (tied > 0) ambiguous += tied + 1;
+  }
 }
 
 int PruneByTriangles(std::vector<PoseGraphEdge>* edges, const PoseGraphOptions& o) {
@@ -161,12 +219,18 @@ PoseGraphResult OptimizePoseGraph(const std::vector<Eigen::Isometry3d>& initial,
   PoseGraphResult result;
   result.model_from_frame = initial;
   const int frames = int(initial.size());
+  auto kept_edges = [&] { return std::count_if(edges->begin(), edges->end(), [](const PoseGraphEdge& e) { return e.kept; }); };
+  const auto kept_before = kept_edges();
+  result.edges_ambiguous = ResolveGrossConflicts(frames, edges, o);
+  const bool conflicts_dropped = kept_edges() != kept_before;
   for (int round = 0; round < frames * 4 + 1; ++round) {
     std::vector<double> weights;
     for (const auto& e : *edges) weights.push_back(e.weight);
     std::vector<bool> connected;
-    result.model_from_frame = round == 0 ? initial : SpanningTreePoses(frames, *edges, weights, o.anchor, &connected);
-    if (round == 0) SpanningTreePoses(frames, *edges, weights, o.anchor, &connected);
+    // The caller's initial poses hold only while every edge they were grown from is kept.
+    const bool use_initial = round == 0 && !conflicts_dropped;
+    result.model_from_frame = SpanningTreePoses(frames, *edges, weights, o.anchor, &connected);
+    if (use_initial) result.model_from_frame = initial;
     std::vector<int> slot(frames, -1);
     int unknowns = 0;
     for (int k = 0; k < frames; ++k)

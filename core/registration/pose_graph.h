@@ -29,6 +29,16 @@ struct PoseGraphOptions {
   double max_edge_translation_mm = 1.0;  // ... and this (at `centre_mm` of frame i)
   Eigen::Vector3d centre_mm = Eigen::Vector3d::Zero();  // where translation residuals are measured
   int anchor = 0;
+  // An edge that misses the spanning tree's poses by more than this (rotation or translation)
+  // is no noisy measurement but a contradiction, e.g. the half turn of a nearly symmetric body
+  // (docs/merging.md, "Two links that disagree by a half turn"): a least-squares compromise
+  // between it and the tree would let the stronger information win, not the right pose, so it
+  // is settled before any solve (ResolveGrossConflicts).
+  double gross_conflict_deg = 10.0;
+  double gross_conflict_mm = 10.0;
+  // Edges whose weights differ by less than this cannot be told apart (one consistent triangle
+  // is worth 1, overlap adds its share: PruneByTriangles, RegisterFrames).
+  double conflict_weight_margin = 1.0;
   // Called after every Gauss-Newton step with the current poses and which frames are
   // connected (the GUI shows the frames moving into place as the graph is solved).
   std::function<void(const std::vector<Eigen::Isometry3d>&, const std::vector<bool>&)> on_iteration;
@@ -38,6 +48,7 @@ struct PoseGraphResult {
   std::vector<Eigen::Isometry3d> model_from_frame;
   std::vector<bool> connected;  // false: the frame has no kept edge path to the anchor
   int edges_kept = 0, edges_dropped = 0;
+  int edges_ambiguous = 0;      // dropped by ResolveGrossConflicts as indistinguishable from their rival
   double max_rotation_residual_deg = 0, max_translation_residual_mm = 0;  // over kept edges
 };
 
@@ -56,6 +67,16 @@ std::vector<Eigen::Isometry3d> SpanningTreePoses(int frames, const std::vector<P
 // than consistent ones is dropped (kept = false); every edge's weight becomes 1 + the number of
 // consistent triangles it closes. Returns the number dropped.
 int PruneByTriangles(std::vector<PoseGraphEdge>* edges, const PoseGraphOptions& options);
+
+// Gross contradictions between the kept edges, before any solve: an edge e that misses the
+// maximum spanning tree's poses grossly (gross_conflict_*) closes a cycle with the tree path
+// between its frames, and one edge of that cycle is wrong. The tree keeps the heavier edges, so
+// e is the lightest of the cycle: when the path's lightest edges outweigh it by
+// conflict_weight_margin, e alone is dropped; otherwise the evidence cannot tell which is
+// wrong and e goes together with the path edges within the margin of it, so the frames they
+// alone joined stay unregistered (reported) rather than misplaced. Worst conflict first, until
+// none is left. Returns the number of edges dropped as indistinguishable (e and its rivals).
+int ResolveGrossConflicts(int frames, std::vector<PoseGraphEdge>* edges, const PoseGraphOptions& options);
 
 // Rotation angle (degrees) and translation at a point (mm) of a small relative transform.
 double RotationAngleDeg(const Eigen::Isometry3d& t);

@@ -1,6 +1,7 @@
 // Registration on synthetic views with known answers: Kabsch, normals and curvature, features
 // that survive a brightness change, initial alignment from any rotation (a flip included),
-// ICP to the floor the figures need, pose-graph pruning of a wrong edge, support removal.
+// ICP to the floor the figures need, pose-graph pruning of a wrong edge and of a half-turned
+// bridge between two groups of frames, support removal.
 #include <gtest/gtest.h>
 
 #include "core/common/errors.h"
@@ -176,6 +177,67 @@ TEST(PoseGraph, ClosesTheLoopAndDropsAWrongEdge) {
   for (int k = 0; k < 5; ++k) {
     EXPECT_TRUE(r.connected[k]);
     EXPECT_LT(AngleBetweenDeg(r.model_from_frame[k], truth[k]), 1e-4) << "frame " << k;
+  }
+}
+
+// Two groups of frames, each tied together by exact edges (every pair: consistent triangles),
+// joined by a right bridge 0-4 and a bridge 2-6 that is a half turn off (the pebble seed 1 case,
+// docs/merging.md "Two links that disagree by a half turn"), the half turn with far more
+// information, so a least-squares compromise would side with it.
+struct TwoGroups {
+  std::vector<Eigen::Isometry3d> truth;
+  std::vector<PoseGraphEdge> edges;
+  TwoGroups() {
+    for (int k = 0; k < 8; ++k) truth.push_back(Pose(45.0 * k, {0, 0, 1}, {3.0 * k, 0, 0}));
+    for (int g = 0; g < 8; g += 4)
+      for (int i = g; i < g + 4; ++i)
+        for (int j = i + 1; j < g + 4; ++j) Add(i, j, Eigen::Isometry3d::Identity(), 1000);
+    Add(0, 4, Eigen::Isometry3d::Identity(), 1000);
+    Add(2, 6, Pose(180, {1, 0, 0}, {0, 0, 0}), 50000);
+  }
+  void Add(int i, int j, const Eigen::Isometry3d& error, double information) {
+    PoseGraphEdge e;
+    e.i = i, e.j = j;
+    e.i_from_j = error * truth[i].inverse() * truth[j];
+    e.information = Eigen::Matrix<double, 6, 6>::Identity() * information;
+    edges.push_back(e);
+  }
+  PoseGraphResult Solve() {
+    PruneByTriangles(&edges, {});
+    std::vector<double> weights;
+    for (const auto& e : edges) weights.push_back(e.weight);
+    std::vector<bool> connected;
+    return OptimizePoseGraph(SpanningTreePoses(8, edges, weights, 0, &connected), &edges);
+  }
+  bool Kept(int i, int j) const {
+    for (const auto& e : edges)
+      if (e.i == i && e.j == j) return e.kept;
+    return false;
+  }
+};
+
+TEST(PoseGraph, TwoBridgesThatDisagreeByAHalfTurnAndCannotBeToldApartLeaveTheFramesUnregistered) {
+  TwoGroups g;  // neither bridge closes a triangle: the same weight
+  const PoseGraphResult r = g.Solve();
+  EXPECT_FALSE(g.Kept(0, 4));
+  EXPECT_FALSE(g.Kept(2, 6));
+  EXPECT_EQ(r.edges_ambiguous, 2);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_EQ(r.connected[k], k < 4) << "frame " << k;
+    if (k < 4) EXPECT_LT(AngleBetweenDeg(r.model_from_frame[k], g.truth[k]), 1e-4) << "frame " << k;
+  }
+}
+
+TEST(PoseGraph, TheBridgeWithConsistentTrianglesWinsOverAHalfTurn) {
+  TwoGroups g;
+  g.Add(1, 4, Eigen::Isometry3d::Identity(), 1000);  // the right bridge now closes triangle 0-1-4
+  const PoseGraphResult r = g.Solve();
+  EXPECT_TRUE(g.Kept(0, 4));
+  EXPECT_FALSE(g.Kept(2, 6));
+  EXPECT_EQ(r.edges_ambiguous, 0);
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_TRUE(r.connected[k]) << "frame " << k;
+    EXPECT_LT(AngleBetweenDeg(r.model_from_frame[k], g.truth[k]), 1e-4) << "frame " << k;
   }
 }
 
