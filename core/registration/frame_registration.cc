@@ -124,6 +124,27 @@ void AddPredictedEdges(const std::vector<PreparedFrame>& prepared, const FrameRe
   }
 }
 
+// One of the rival edges ResolveGrossConflicts left out, tried alone: the graph with it (and
+// without the other rivals), and how many pairs then joined as loop closures.
+struct RivalTrial {
+  std::vector<PoseGraphEdge> edges;
+  std::vector<IcpResult> icp_of_edge;
+  std::vector<PairReport> pairs;
+  int closures = 0;
+};
+
+// The trial with at least `margin` more loop closures than every other, if any: a right link
+// brings the frames' other overlaps into place, where they fit and agree in color; a half turn
+// puts paint on other paint (pebble seed 1: 18 against 5, docs/merging.md).
+RivalTrial* ClearWinner(std::vector<RivalTrial>* trials, int margin) {
+  RivalTrial* best = nullptr;
+  for (RivalTrial& t : *trials)
+    if (!best || t.closures > best->closures) best = &t;
+  for (const RivalTrial& t : *trials)
+    if (&t != best && t.closures + margin > best->closures) return nullptr;
+  return best && best->closures >= margin ? best : nullptr;
+}
+
 }  // namespace
 
 std::string FrameRegistrationOptions::Validate() const {
@@ -143,6 +164,7 @@ std::string FrameRegistrationOptions::Validate() const {
   if (!(color_disagreement_factor >= 0)) return "color_disagreement_factor must not be negative";
   if (color_agreement_neighbours < 1 || color_agreement_neighbours > 64) return "color_agreement_neighbours must be in [1, 64]";
   if (normal_neighbours < 5) return "normal_neighbours must be at least 5";
+  if (min_rival_closure_margin < 1) return "min_rival_closure_margin must be at least 1";
   return {};
 }
 
@@ -247,22 +269,46 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     graph_options.on_iteration = [&](const std::vector<Eigen::Isometry3d>& poses, const std::vector<bool>& connected) {
       o.on_poses({"pose graph", &objects, poses, connected});
     };
-  auto solve = [&] {
-    PruneByTriangles(&edges, graph_options);
-    for (std::size_t e = 0; e < edges.size(); ++e) edges[e].weight += icp_of_edge[e].fitness;  // ties: the larger overlap
+  auto solve_these = [&](std::vector<PoseGraphEdge>& graph_edges, const std::vector<IcpResult>& icps) {
+    PruneByTriangles(&graph_edges, graph_options);
+    for (std::size_t e = 0; e < graph_edges.size(); ++e) graph_edges[e].weight += icps[e].fitness;  // ties: the larger overlap
     std::vector<double> weights;
-    for (const auto& e : edges) weights.push_back(e.weight);
+    for (const auto& e : graph_edges) weights.push_back(e.weight);
     std::vector<bool> connected;
-    const auto initial = SpanningTreePoses(n, edges, weights, graph_options.anchor, &connected);
+    const auto initial = SpanningTreePoses(n, graph_edges, weights, graph_options.anchor, &connected);
     if (o.on_poses) o.on_poses({"initial alignment", &objects, initial, connected});
     std::vector<std::pair<int, int>> held;  // consecutive frames whose turntable seed held: priors
     for (const PairReport& p : result.pairs)
       if (p.seeded && p.accepted && p.j == p.i + 1) held.push_back({p.i, p.j});
-    return OptimizeWithTurntablePriors(initial, &edges, graph_options, o.turntable, held);
+    return OptimizeWithTurntablePriors(initial, &graph_edges, graph_options, o.turntable, held);
   };
+  auto solve = [&] { return solve_these(edges, icp_of_edge); };
   progress.Report("pose graph", 0, 1);
   result.graph = solve();
-  AddPredictedEdges(prepared, o, result.graph, &result.pairs, &edges, &icp_of_edge, o.min_overlap, progress);
+  // Rivals the graph could not tell apart (ResolveGrossConflicts): each is tried alone, and the
+  // one whose placement lets clearly more of the other pairs join as loop closures stays.
+  std::vector<RivalTrial> trials;
+  for (std::size_t c = 0; c < edges.size() && result.graph.edges_ambiguous > 0; ++c) {
+    if (!edges[c].ambiguous) continue;
+    RivalTrial t{{}, {}, result.pairs, 0};
+    for (std::size_t k = 0; k < edges.size(); ++k)
+      if (k == c || !edges[k].ambiguous) t.edges.push_back(edges[k]), t.icp_of_edge.push_back(icp_of_edge[k]);
+    for (auto& e : t.edges) e.kept = true;
+    const PoseGraphResult graph = solve_these(t.edges, t.icp_of_edge);
+    const std::size_t before = t.edges.size();
+    const bool rival_kept = std::any_of(t.edges.begin(), t.edges.end(), [&](const PoseGraphEdge& e) {
+      return e.kept && e.i == edges[c].i && e.j == edges[c].j;
+    });
+    if (rival_kept)
+      AddPredictedEdges(prepared, o, graph, &t.pairs, &t.edges, &t.icp_of_edge, o.min_overlap, progress);
+    t.closures = int(t.edges.size() - before);
+    trials.push_back(std::move(t));
+  }
+  if (RivalTrial* best = ClearWinner(&trials, o.min_rival_closure_margin)) {
+    edges = std::move(best->edges), icp_of_edge = std::move(best->icp_of_edge), result.pairs = std::move(best->pairs);
+  } else {
+    AddPredictedEdges(prepared, o, result.graph, &result.pairs, &edges, &icp_of_edge, o.min_overlap, progress);
+  }
   for (auto& e : edges) e.kept = true;  // every edge gets a fresh say in the final solve
   progress.Report("pose graph", 0, 1);
   result.graph = solve();
@@ -290,6 +336,10 @@ FrameRegistrationResult RegisterFrames(const std::vector<PointCloud>& frames, co
     if (!result.registered[f]) missing += (missing.empty() ? "" : ", ") + (f < int(names.size()) ? names[f] : std::to_string(f));
   }
   if (!missing.empty()) result.message = "not registered (no reliable overlap with the others): " + missing;
+  if (!missing.empty() && result.graph.edges_ambiguous > 0)  // ResolveGrossConflicts (pose_graph.h)
+    result.message += " (" + std::to_string(result.graph.edges_ambiguous) +
+                      " pairs that would have joined them disagree grossly, e.g. by a half turn, and none is more "
+                      "reliable: left out rather than placed wrongly)";
   if (o.turntable) {
     std::vector<std::pair<int, int>> held;
     for (const PairReport& p : result.pairs)

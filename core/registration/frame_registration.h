@@ -67,6 +67,10 @@ struct FrameRegistrationOptions {
   // frames' SelfColorDisagreement).
   double color_disagreement_factor = 1.0;
   PoseGraphOptions graph;
+  // Edges the pose graph left out as grossly contradicting rivals of equal weight
+  // (ResolveGrossConflicts) are tried one at a time: the one whose placement lets at least this
+  // many more of the other pairs join as loop closures than any other rival's is kept.
+  int min_rival_closure_margin = 2;
   int normal_neighbours = 16;
   std::optional<Eigen::Vector3f> viewpoint_mm;  // the camera centre in the frames' frame, to orient normals
   // Called on the registering thread with each new pose estimate: once the pairs' initial

@@ -143,6 +143,7 @@ std::vector<Eigen::Isometry3d> SpanningTreePoses(int frames, const std::vector<P
 
 int ResolveGrossConflicts(int frames, std::vector<PoseGraphEdge>* edges, const PoseGraphOptions& o) {
   int ambiguous = 0;
+  for (auto& e : *edges) e.ambiguous = false;
   for (;;) {
     std::vector<double> weights;
     for (const auto& e : *edges) weights.push_back(e.weight);
@@ -164,8 +165,9 @@ int ResolveGrossConflicts(int frames, std::vector<PoseGraphEdge>* edges, const P
     rival.kept = false;
     int tied = 0;
     for (const int p : TreePath(tree, *edges, rival.i, rival.j))
-      if ((*edges)[p].weight - rival.weight < o.conflict_weight_margin) (*edges)[p].kept = false, ++tied;
-    if (tied > 0) ambiguous += tied + 1;
+      if ((*edges)[p].weight - rival.weight < o.conflict_weight_margin)
+        (*edges)[p].kept = false, (*edges)[p].ambiguous = true, ++tied;
+    if (tied > 0) ambiguous += tied + 1, rival.ambiguous = true;
   }
 }
 

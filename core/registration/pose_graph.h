@@ -20,6 +20,7 @@ struct PoseGraphEdge {
   Eigen::Isometry3d i_from_j = Eigen::Isometry3d::Identity();
   Eigen::Matrix<double, 6, 6> information = Eigen::Matrix<double, 6, 6>::Identity();  // [rad, mm] in frame i
   bool kept = true;                      // set false when the edge is dropped
+  bool ambiguous = false;                // dropped by ResolveGrossConflicts with no evidence against it
   double weight = 1;                     // preference in the spanning tree that seeds the solve (higher first)
 };
 

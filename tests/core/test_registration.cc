@@ -224,7 +224,9 @@ TEST(PoseGraph, TwoBridgesThatDisagreeByAHalfTurnAndCannotBeToldApartLeaveTheFra
   EXPECT_EQ(r.edges_ambiguous, 2);
   for (int k = 0; k < 8; ++k) {
     EXPECT_EQ(r.connected[k], k < 4) << "frame " << k;
-    if (k < 4) EXPECT_LT(AngleBetweenDeg(r.model_from_frame[k], g.truth[k]), 1e-4) << "frame " << k;
+    if (k < 4) {
+      EXPECT_LT(AngleBetweenDeg(r.model_from_frame[k], g.truth[k]), 1e-4) << "frame " << k;
+    }
   }
 }
 
