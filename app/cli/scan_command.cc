@@ -28,6 +28,7 @@ struct ScanArguments {
   bool keep_raw = false;
   std::string resume;  // a project folder to carry on
   std::string line_method = "gaussian";
+  bool paint_correction = false;
   std::string laser_exposure = "fixed";
   std::vector<double> exposure_factors = {1, 4};
 };
@@ -36,6 +37,7 @@ struct ScanArguments {
 // or from the project's plan when resuming, so every frame of a project is made alike.
 void ApplyLineOptions(const ScanPlan& plan, FrameScanOptions& frame) {
   frame.pipeline.line.method = core::LineMethodFromName(plan.line_method);
+  frame.pipeline.paint_correction = plan.paint_correction;
   frame.laser_exposure.mode = core::ExposureModeFromName(plan.laser_exposure);
   frame.laser_exposure.multi_factors = plan.laser_exposure_factors;
   if (const std::string problem = frame.laser_exposure.Validate(); !problem.empty())
@@ -45,6 +47,7 @@ void ApplyLineOptions(const ScanPlan& plan, FrameScanOptions& frame) {
 ScanPlan PlanOf(const ScanArguments& a) {
   ScanPlan plan{a.frames, a.stride, a.seed, "", a.keep_raw};
   plan.line_method = a.line_method;
+  plan.paint_correction = a.paint_correction;
   plan.laser_exposure = a.laser_exposure;
   plan.laser_exposure_factors = a.exposure_factors;
   return plan;
@@ -179,11 +182,13 @@ void AddScanCommand(CLI::App& app, Runner& run) {
                    "--laser-exposure multi: the exposures of a step as multiples of the auto exposure")
       ->delimiter(',')
       ->capture_default_str();
+  scan->add_flag("--paint-correction", args->paint_correction,
+                 "divide the laser lines by the color picture's paint (docs/merging.md, \"Line-wise offsets\"; off by default)");
   CLI::Option* resume =
       scan->add_option("--resume", args->resume, "carry on an interrupted scan of this project with its own settings");
   // A resume takes every setting from the project: giving one again would be ignored, so it is refused.
   for (const char* name : {"--out", "--rig", "--object", "--calibration", "--frames", "--stride", "--seed", "--keep-raw", "--line-method",
-                           "--laser-exposure", "--laser-exposure-factors"})
+                           "--paint-correction", "--laser-exposure", "--laser-exposure-factors"})
     resume->excludes(scan->get_option(name));
   scan->add_flag("--force", args->force, "write into an existing, non-empty --out folder");
   scan->add_flag("--quiet", args->quiet, "no progress bar");

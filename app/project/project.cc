@@ -103,6 +103,7 @@ ScanPlan ReadPlan(const core::JsonFields& f, const Json& plan) {
   p.laser_exposure = NameOf(f, plan, "laser_exposure", [](const std::string& n) { core::ExposureModeFromName(n); },
                             "fixed, auto or multi");
   p.laser_exposure_factors = ReadExposureFactors(f, plan);
+  if (plan.contains("paint_correction")) p.paint_correction = f.Bool(plan.at("paint_correction"), "scan.paint_correction");
   return p;
 }
 
@@ -123,9 +124,10 @@ void WriteManifest(const std::string& project_dir, const ProjectManifest& manife
     if (f.turntable_step) frames.back()["turntable_step"] = *f.turntable_step;
   }
   const ScanPlan& p = manifest.plan;
-  const Json plan = {{"frames", p.frames}, {"step_stride", p.step_stride}, {"seed", p.seed}, {"object", p.object},
+  Json plan = {{"frames", p.frames}, {"step_stride", p.step_stride}, {"seed", p.seed}, {"object", p.object},
                      {"keep_raw", p.keep_raw}, {"line_method", p.line_method},
                      {"laser_exposure", p.laser_exposure}, {"laser_exposure_factors", p.laser_exposure_factors}};
+  if (p.paint_correction) plan["paint_correction"] = true;
   const Json root = {{"format", "colorscan-project"},
                      {"version", ProjectManifest::kVersion},
                      {"rig", manifest.rig},

@@ -23,6 +23,9 @@ struct ScanPlan {
   std::string line_method = "gaussian";
   std::string laser_exposure = "fixed";
   std::vector<double> laser_exposure_factors = {1, 4};
+  // --paint-correction (FramePipelineOptions::paint_correction): written only when on, an
+  // optional field, so the manifest's version stays 3 (absent: off, as before).
+  bool paint_correction = false;
 };
 
 struct FrameRecord {

@@ -27,7 +27,7 @@ void FramePipeline::SetColorPicture(const Image8& picture, PixelFormat format) {
   // (laser_line.h, rule 10); the laser pictures see it shifted by the closed filter's glass. A
   // picture of another size than the laser pictures' (CheckPicture) gives none.
   const bool same_size = picture.width == calibration_.camera.width_px && picture.height == calibration_.camera.height_px;
-  albedo_ = same_size ? LaserAlbedo(rgb, format, calibration_.color, calibration_.filter_shift_px.x(),
+  albedo_ = options_.paint_correction && same_size ? LaserAlbedo(rgb, format, calibration_.color, calibration_.filter_shift_px.x(),
                                     calibration_.filter_shift_px.y())
                       : LaserAlbedo();
   color_ = std::make_unique<ColorPicture>(std::move(rgb), calibration_.color);

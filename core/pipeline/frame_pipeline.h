@@ -21,14 +21,21 @@ namespace colorscan::core {
 struct FramePipelineOptions {
   LaserLineOptions line;
   FrameGeometryOptions geometry;
+  // Rule 10 of laser_line.h: the laser lines divided by the color picture's paint
+  // (laser_albedo.h; `scan --paint-correction`). Off by default: on `sim` (speckle on) the
+  // 4-frame merge's model came out worse with it (0.0509 against 0.0457 mm, test_merge_speckle,
+  // not explained), although each frame alone and every noise-free figure improved
+  // (docs/merging.md, "Line-wise offsets").
+  bool paint_correction = false;
 };
 
 class FramePipeline {
  public:
   FramePipeline(const Calibration& calibration, int first_step, int step_count, FramePipelineOptions options = {});
 
-  // The color picture (laser off, filter open) of this frame: it colors the points, and its
-  // red sites take the paint out of the laser lines (laser_albedo.h), so set it first.
+  // The color picture (laser off, filter open) of this frame: it colors the points, and with
+  // paint_correction its red sites take the paint out of the laser lines (laser_albedo.h), so
+  // set it first.
   void SetColorPicture(const Image8& picture, PixelFormat format);
   // One laser picture of `step`: extract, triangulate (Eq. (3)), color (Table 1). Returns the
   // number of points it added.

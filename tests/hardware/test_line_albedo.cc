@@ -55,7 +55,9 @@ double WorstStepOffsetUm(bool with_color_picture, std::size_t* points) {
   SimWorld world(rig, PaintedPlate(rig), 1);
   world.PlaceObjectForFrame(0);
   EXPECT_NEAR(world.WorldFromObject(0).translation().z(), 0.0, 1e-9);  // the plate lies at z = 0
-  core::FramePipeline pipeline(world.true_calibration(), rig.stepper.first_step, rig.stepper.step_count);
+  core::FramePipelineOptions options;
+  options.paint_correction = true;  // the color picture is then what decides (rule 10)
+  core::FramePipeline pipeline(world.true_calibration(), rig.stepper.first_step, rig.stepper.step_count, options);
   world.SetLaserOn(false);
   world.SetFilterClosed(false);
   if (with_color_picture) pipeline.SetColorPicture(world.TakePicture(rig.camera.exposure_us), world.pixel_format());
