@@ -39,6 +39,31 @@ TEST(Project, ManifestRoundTrip) {
   fs::remove_all(dir);
 }
 
+// scan --paint-correction is recorded in the plan only when on (an optional field): a resumed
+// frame is then made like the others, and a manifest without it reads as off.
+TEST(Project, ThePaintCorrectionIsRecordedOnlyWhenOnAndReadBack) {
+  const fs::path dir = FreshDir("colorscan_manifest_paint");
+  ProjectManifest m;
+  m.rig = "sim";
+  WriteManifest(dir.string(), m);
+  EXPECT_EQ(core::ReadWholeFile((dir / "project.json").string()).find("paint_correction"), std::string::npos);
+  EXPECT_FALSE(ReadManifest(dir.string()).plan.paint_correction);
+  m.plan.paint_correction = true;
+  WriteManifest(dir.string(), m);
+  EXPECT_TRUE(ReadManifest(dir.string()).plan.paint_correction);
+  std::string text = core::ReadWholeFile((dir / "project.json").string());
+  text.replace(text.find("\"paint_correction\": true"), std::string("\"paint_correction\": true").size(),
+               "\"paint_correction\": \"yes\"");
+  std::ofstream(dir / "project.json") << text;
+  try {
+    ReadManifest(dir.string());
+    ADD_FAILURE() << "a string was read as the paint correction";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scan.paint_correction"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Project, ANewerManifestVersionIsRefusedNotMisread) {
   const fs::path dir = FreshDir("colorscan_manifest_new");
   std::ofstream(dir / "project.json") << R"({"format": "colorscan-project", "version": 7, "rig": "sim",
