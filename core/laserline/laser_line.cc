@@ -122,7 +122,8 @@ std::optional<RowPeak> FindRowPeak(const std::uint8_t* row, int stride, int begi
 // the fit reads them.
 std::optional<Fit> FitRow(const RowSites& row, const RowPeak& p, int begin, int end, const LaserLineOptions& options,
                           int half) {
-  const float background = 0.5f * (row[p.peak - half - 1] + row[p.peak + half + 1]);
+  // Divided sites need their own; raw ones have rule 4's already.
+  const float background = row.albedo ? 0.5f * (row[p.peak - half - 1] + row[p.peak + half + 1]) : p.background;
   if (options.method != LineMethod::kGaussianFit || p.top_clipped) return CenterOfGravity(row, p.peak, half, background);
   std::optional<Fit> fit = GaussianFit(row, p.peak, background);
   if (fit && fit->sigma_sites > options.gaussian_max_width_sites)
